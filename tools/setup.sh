@@ -1,0 +1,21 @@
+#!/usr/bin/env bash
+# Installs every Debian package bubbledem needs to build, test, render and plot.
+# Idempotent: packages already present are skipped by apt-get.
+set -euo pipefail
+packages=(
+  build-essential cmake pkg-config git
+  libbullet-dev libeigen3-dev libassimp-dev libspdlog-dev
+  libtomlplusplus-dev libcli11-dev nlohmann-json3-dev catch2
+  libosmesa6-dev libpng-dev
+  python3 python3-matplotlib python3-numpy
+)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  SUDO=""
+  [ "$(id -u)" -eq 0 ] || SUDO="sudo"
+  $SUDO apt-get update -q
+  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -q "${missing[@]}"
+fi
