@@ -1,0 +1,109 @@
+#pragma once
+// Every setting of a simulation, in SI units. The external names (config keys) carry
+// their units and are defined, with defaults and ranges, in src/model/registry.cpp.
+#include <array>
+#include <optional>
+#include <string>
+
+namespace bubbledem {
+
+// The force laws of MODEL.md section 3, in its order; each can be switched off.
+enum class Force {
+  gravity,
+  buoyancy,
+  drag,
+  lubrication,
+  van_der_waals,
+  double_layer,
+  hydrophobic,
+  contact,
+  capillary,
+  pressure,
+  count
+};
+constexpr int kForceCount = static_cast<int>(Force::count);
+const char* force_name(Force f);
+
+enum class StepMode { adaptive, fixed };
+enum class StopAt { rest, stable_tpcl, rupture };  // "rest" | "E" | "D"
+
+struct Params {
+  // Shape and release.
+  std::string shape = "sphere";  // "sphere", a shipped mesh name, or a mesh path
+  double x0_m = 0;               // release offset along +x
+  double release_height_bubble_radii = 3;  // z0 = this * R_b
+  int posture = 0;                         // index into the default posture set
+
+  // Particle, bubble, liquid.
+  double particle_diameter_m = 100e-6;
+  double particle_density_kg_m3 = 3300;
+  double bubble_radius_m = 500e-6;
+  double bubble_potential_V = -45e-3;
+  double liquid_density_kg_m3 = 1000;
+  double viscosity_Pa_s = 1e-3;
+  double surface_tension_N_m = 0.072;
+  double gravity_m_s2 = 9.8;
+  double debye_length_m = 96e-9;
+  double relative_permittivity = 78.5;
+
+  // Chemistry (MODEL.md Table 2 supplies these for its three contact angles).
+  double contact_angle_rad = 55.4 * 3.14159265358979323846 / 180;
+  std::optional<double> particle_potential_V;
+  std::optional<double> hamaker_J;
+  std::optional<double> hydrophobic_constant_J;
+
+  // Contact spring-dashpot.
+  double contact_stiffness_N_m = 1;
+  double restitution = 0.2;
+
+  // Film.
+  std::optional<double> critical_thickness_m;  // empty: Schulze's correlation
+  double lubrication_range_diameters = 1;      // h_L = this * d
+  double surface_force_cutoff_m = 0.5e-9;
+
+  // Events and end of run.
+  double stable_alpha_rate_rad_s = 1;
+  double stable_duration_s = 1e-3;
+  double rest_speed_m_s = 1e-6;
+  double max_time_s = 2;
+  StopAt stop_at = StopAt::rest;
+
+  // Numerics.
+  StepMode mode = StepMode::adaptive;
+  double fixed_dt_s = 1e-7;
+  double max_dt_s = 5e-5;
+  double min_dt_s = 1e-9;
+  double gap_fraction = 0.02;     // a step closes at most this fraction of the gap
+  double path_fraction = 2e-3;    // a step moves at most this fraction of R
+  double max_rotation_rad = 5e-3; // per step
+  double max_alpha_change_rad = 2e-3;
+
+  // Output.
+  double sample_interval_s = 1e-4;
+
+  std::array<bool, kForceCount> forces_on{true, true, true, true, true,
+                                          true, true, true, true, true};
+  bool on(Force f) const { return forces_on[static_cast<int>(f)]; }
+};
+
+// Derived quantities every part of the model uses; computed once from Params.
+struct Derived {
+  double R = 0;            // particle equivalent radius
+  double R_star = 0;       // R R_b / (R + R_b)
+  double mass_kg = 0;
+  double h_L = 0;          // lubrication range
+  double h_crit = 0;       // film rupture thickness
+  double kappa_1_m = 0;    // inverse Debye length
+  double psi_p_V = 0, psi_b_V = 0, A_J = 0, K_J = 0;
+  double eta_N_s_m = 0;    // contact dashpot
+};
+
+// Fills in the chemistry from Table 2 where the contact angle is one of its rows; throws
+// InputError when the angle is another and the chemistry was not given.
+void resolve_chemistry(Params& p);
+Derived derive(const Params& p, double equivalent_radius_m);
+
+// Schulze's correlation, MODEL.md section 4: h_crit = 23.3 [1000 (1 - cos theta)]^0.16 nm.
+double schulze_critical_thickness_m(double contact_angle_rad);
+
+}  // namespace bubbledem

@@ -1,0 +1,62 @@
+// `bubbledem simulate`: one trajectory, written to --out.
+#include <spdlog/spdlog.h>
+
+#include <chrono>
+#include <cstdio>
+#include <memory>
+
+#include "app/commands.hpp"
+#include "app/run_options.hpp"
+#include "bubbledem/experiment/trajectory.hpp"
+#include "bubbledem/io/run_writer.hpp"
+
+namespace bubbledem::app {
+namespace {
+
+// Logs the simulated time about once a second of wall time, so long runs show progress.
+ProgressFn wall_clock_progress() {
+  auto last = std::make_shared<std::chrono::steady_clock::time_point>(std::chrono::steady_clock::now());
+  return [last](double t_s, int stage) {
+    auto now = std::chrono::steady_clock::now();
+    if (now - *last < std::chrono::seconds(1)) return;
+    *last = now;
+    spdlog::info("simulated {:.4f} s, stage {}", t_s, stage);
+  };
+}
+
+void print_summary(const TrajectoryResult& r, const std::string& out) {
+  auto ms = [](const std::optional<Sample>& s) {
+    return s ? fmt::format("{:.3f} ms", s->t_s * 1e3) : std::string("-");
+  };
+  std::printf("shape %s, theta %.1f deg, x0 %.2f um: %s (%s)\n", r.shape_name.c_str(),
+              r.params.contact_angle_rad * 180 / 3.14159265358979323846, r.params.x0_m * 1e6,
+              r.captured ? "captured" : "not captured", r.end_reason.c_str());
+  std::printf("  terminal velocity   %.3f mm/s\n", r.terminal_velocity_m_s * 1e3);
+  if (auto phi = r.collision_angle_deg())
+    std::printf("  collision angle     %.3f deg at %.3f mm/s\n", *phi, r.events.C->speed() * 1e3);
+  if (auto tau = r.induction_time_s()) std::printf("  induction time      %.3f ms\n", *tau * 1e3);
+  std::printf("  events B %s, C %s, D %s, E %s, end %s\n", ms(r.events.B).c_str(),
+              ms(r.events.C).c_str(), ms(r.events.D).c_str(), ms(r.events.E).c_str(),
+              ms(r.events.end).c_str());
+  std::printf("  %ld steps in %.2f s wall time\n", r.steps, r.wall_time_s);
+  std::printf("wrote %s/trajectory.csv, summary.json, experiment.toml\n", out.c_str());
+}
+
+}  // namespace
+
+void register_simulate_command(CLI::App& app) {
+  auto opts = std::make_shared<RunOptions>();
+  auto* cmd = app.add_subcommand("simulate", "run one particle-bubble trajectory");
+  opts->add_to(*cmd);
+  cmd->add_option("--out", opts->out, "output directory (created; files replaced atomically)")
+      ->required();
+  cmd->callback([opts]() {
+    Params p = opts->resolve();
+    Shape shape = resolve_shape(p.shape, p.particle_diameter_m);
+    TrajectoryResult r = run_trajectory(p, shape, wall_clock_progress());
+    io::write_run(r, opts->out);
+    print_summary(r, opts->out);
+  });
+}
+
+}  // namespace bubbledem::app

@@ -1,0 +1,11 @@
+#pragma once
+// Each subcommand registers itself on the top-level CLI11 app; main() only dispatches.
+#include <CLI/CLI.hpp>
+
+namespace bubbledem::app {
+
+void register_simulate_command(CLI::App& app);
+void register_config_command(CLI::App& app);
+void register_shape_command(CLI::App& app);
+
+}  // namespace bubbledem::app

@@ -1,0 +1,41 @@
+#include "app/run_options.hpp"
+
+#include <cmath>
+
+#include "bubbledem/config.hpp"
+
+namespace bubbledem::app {
+
+void RunOptions::add_to(CLI::App& cmd) {
+  cmd.add_option("experiment", experiment, "experiment file (TOML); keys: `bubbledem config --defaults`")
+      ->check(CLI::ExistingFile);
+  cmd.add_option("--shape", shape, "sphere | irregular-a..f | a mesh file (sets shape.name)");
+  cmd.add_option("--theta-deg", theta_deg,
+                 "contact angle in degrees; 35.6, 55.4 or 85.7 select that row of Table 2 "
+                 "(another angle needs chemistry.* given with --set)");
+  cmd.add_option("--x0-um", x0_um, "release offset along +x in micrometres (release.x0_um)");
+  cmd.add_option("--posture", posture, "release posture index 0..11 (release.posture)");
+  cmd.add_option("--set", settings, "override any key: --set key=value (repeatable)");
+}
+
+Params RunOptions::resolve() const {
+  Params p;
+  if (!experiment.empty()) apply_experiment_file(p, experiment);
+  if (!shape.empty()) apply_setting(p, "shape.name=\"" + shape + "\"");
+  if (theta_deg) {
+    apply_setting(p, "chemistry.contact_angle_deg=" + std::to_string(*theta_deg));
+    p.contact_angle_rad = *theta_deg * 3.14159265358979323846 / 180;
+    for (double row : {35.6, 55.4, 85.7})
+      if (std::abs(*theta_deg - row) < 1e-9) {
+        p.particle_potential_V = p.hamaker_J = p.hydrophobic_constant_J = std::nullopt;
+      }
+  }
+  if (x0_um) apply_setting(p, "release.x0_um=" + std::to_string(*x0_um));
+  if (posture) apply_setting(p, "release.posture=" + std::to_string(*posture));
+  for (const auto& s : settings) apply_setting(p, s);
+  validate(p);
+  resolve_chemistry(p);
+  return p;
+}
+
+}  // namespace bubbledem::app

@@ -1,0 +1,101 @@
+#include "bubbledem/io/run_writer.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+#include "bubbledem/config.hpp"
+#include "bubbledem/io/files.hpp"
+
+namespace bubbledem::io {
+namespace {
+
+constexpr double kRadToDeg = 180 / 3.14159265358979323846;
+
+std::string event_label(const TrajectoryResult& r, double t) {
+  std::string out;
+  const std::pair<const char*, const std::optional<Sample>*> named[] = {
+      {"B", &r.events.B}, {"C", &r.events.C}, {"D", &r.events.D},
+      {"E", &r.events.E}, {"end", &r.events.end}};
+  if (t == 0) out = "A";
+  for (const auto& [name, e] : named)
+    if (*e && (*e)->t_s == t) out += (out.empty() ? "" : "+") + std::string(name);
+  return out;
+}
+
+void append(std::string& row, double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, ",%.10g", v);
+  row += buf;
+}
+
+nlohmann::json opt(const std::optional<double>& v, double scale = 1) {
+  return v ? nlohmann::json(*v * scale) : nlohmann::json(nullptr);
+}
+
+nlohmann::json event_time(const std::optional<Sample>& s) {
+  return s ? nlohmann::json(s->t_s) : nlohmann::json(nullptr);
+}
+
+nlohmann::json event_speed(const std::optional<Sample>& s) {
+  return s ? nlohmann::json(s->speed() * 1e3) : nlohmann::json(nullptr);
+}
+
+}  // namespace
+
+std::string trajectory_csv(const TrajectoryResult& r) {
+  const Params& p = r.params;
+  std::string out =
+      "t_s,x_m,y_m,z_m,vx_m_s,vy_m_s,vz_m_s,speed_mm_s,wx_rad_s,wy_rad_s,wz_rad_s,qw,qx,qy,qz,"
+      "h_m,alpha_deg,stage,attached,event";
+  for (int i = 0; i < kForceCount; ++i)
+    if (p.forces_on[i]) out += std::string(",F_") + force_name(static_cast<Force>(i)) + "_N";
+  out += "\n";
+  for (const auto& s : r.samples) {
+    std::string row;
+    for (double v : {s.t_s, s.x.x(), s.x.y(), s.x.z(), s.v.x(), s.v.y(), s.v.z(), s.speed() * 1e3,
+                     s.omega.x(), s.omega.y(), s.omega.z(), s.q.w(), s.q.x(), s.q.y(), s.q.z(),
+                     s.h_m, s.alpha_rad * kRadToDeg})
+      append(row, v);
+    row += "," + std::to_string(s.stage) + "," + (s.attached ? "1" : "0") + "," +
+           event_label(r, s.t_s);
+    for (int i = 0; i < kForceCount; ++i)
+      if (p.forces_on[i]) append(row, s.normal_N[i]);
+    out += row.substr(1) + "\n";
+  }
+  return out;
+}
+
+nlohmann::json trajectory_summary(const TrajectoryResult& r) {
+  const Events& e = r.events;
+  nlohmann::json j;
+  j["shape"] = r.shape_name;
+  j["captured"] = r.captured;
+  j["end_reason"] = r.end_reason;
+  j["collision_angle_deg"] = opt(r.collision_angle_deg());
+  j["speed_at_collision_mm_s"] = event_speed(e.C);
+  j["terminal_velocity_mm_s"] = r.terminal_velocity_m_s * 1e3;
+  j["max_speed_mm_s"] = r.max_speed_m_s * 1e3;
+  j["induction_time_ms"] = opt(r.induction_time_s(), 1e3);
+  j["t_B_s"] = event_time(e.B);
+  j["t_C_s"] = event_time(e.C);
+  j["t_D_s"] = event_time(e.D);
+  j["t_E_s"] = event_time(e.E);
+  j["t_end_s"] = event_time(e.end);
+  j["speed_at_B_mm_s"] = event_speed(e.B);
+  j["speed_at_D_mm_s"] = event_speed(e.D);
+  j["speed_at_E_mm_s"] = event_speed(e.E);
+  j["steps"] = r.steps;
+  j["wall_time_s"] = r.wall_time_s;
+  j["parameters"] = params_to_json(r.params);
+  return j;
+}
+
+void write_run(const TrajectoryResult& r, const std::string& dir) {
+  ensure_directory(dir);
+  write_file_atomic(dir + "/trajectory.csv", trajectory_csv(r));
+  write_file_atomic(dir + "/experiment.toml", params_to_toml(r.params));
+  write_file_atomic(dir + "/summary.json", trajectory_summary(r).dump(2) + "\n");
+}
+
+}  // namespace bubbledem::io

@@ -1,0 +1,113 @@
+#include "bubbledem/config.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "bubbledem/error.hpp"
+#include "model/registry.hpp"
+
+namespace bubbledem {
+namespace {
+
+void apply_node(Params& p, const std::string& key, const toml::node& node,
+                const std::string& where) {
+  const model::Key* k = model::find_key(key);
+  if (!k)
+    throw InputError(where + ": unknown key '" + key + "' (did you mean '" +
+                     model::nearest_key(key) + "'? `bubbledem config --defaults` lists all keys)");
+  k->read(p, node, where);
+}
+
+// Walks nested tables so that [particle] diameter_um = 1 and particle.diameter_um = 1 agree.
+void apply_table(Params& p, const toml::table& t, const std::string& prefix,
+                 const std::string& file) {
+  for (const auto& [name, node] : t) {
+    std::string key = prefix.empty() ? std::string(name.str()) : prefix + "." + std::string(name.str());
+    std::string where = file + ":" + std::to_string(node.source().begin.line);
+    if (const auto* sub = node.as_table())
+      apply_table(p, *sub, key, file);
+    else
+      apply_node(p, key, node, where);
+  }
+}
+
+std::string json_to_toml_value(const nlohmann::json& v) {
+  if (v.is_string()) return "\"" + v.get<std::string>() + "\"";
+  if (v.is_boolean()) return v.get<bool>() ? "true" : "false";
+  if (v.is_number_integer()) return std::to_string(v.get<long long>());
+  std::ostringstream s;
+  s.precision(17);
+  double d = v.get<double>();
+  s << d;
+  std::string out = s.str();
+  if (out.find_first_of(".eE") == std::string::npos) out += ".0";
+  return out;
+}
+
+}  // namespace
+
+void apply_experiment_file(Params& p, const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path + ": cannot open the experiment file");
+  toml::table t;
+  try {
+    t = toml::parse(in, path);
+  } catch (const toml::parse_error& e) {
+    throw InputError(path + ":" + std::to_string(e.source().begin.line) +
+                     ": not valid TOML: " + std::string(e.description()));
+  }
+  apply_table(p, t, "", path);
+}
+
+void apply_setting(Params& p, const std::string& assignment) {
+  auto eq = assignment.find('=');
+  if (eq == std::string::npos || eq == 0)
+    throw InputError("--set '" + assignment + "': expected key=value");
+  std::string key = assignment.substr(0, eq), text = assignment.substr(eq + 1);
+  while (!key.empty() && key.back() == ' ') key.pop_back();
+  toml::table t;
+  try {
+    t = toml::parse("v = " + text);
+  } catch (const toml::parse_error&) {
+    t = toml::table{{"v", text}};  // a bare word is a string: --set shape.name=irregular-a
+  }
+  apply_node(p, key, *t.get("v"), "--set " + key);
+}
+
+void validate(const Params& p) {
+  if (p.min_dt_s > p.max_dt_s)
+    throw InputError("numerics.min_dt_s (" + std::to_string(p.min_dt_s) +
+                     " s) must not exceed numerics.max_dt_s (" + std::to_string(p.max_dt_s) + " s)");
+  if (p.x0_m > 10 * p.bubble_radius_m)
+    throw InputError("release.x0_um = " + std::to_string(p.x0_m * 1e6) +
+                     " um is beyond 10 bubble radii: the particle cannot reach the bubble");
+  if (p.release_height_bubble_radii * p.bubble_radius_m <
+      p.bubble_radius_m + p.particle_diameter_m * (1 + p.lubrication_range_diameters))
+    throw InputError("release.height_bubble_radii: the release point must be above the bubble's "
+                     "lubrication range");
+}
+
+nlohmann::json params_to_json(const Params& p) {
+  nlohmann::json j = nlohmann::json::object();
+  for (const auto& k : model::keys()) j[k.name] = k.write(p);
+  return j;
+}
+
+std::string params_to_toml(const Params& p) {
+  std::ostringstream s;
+  s << "# bubbledem experiment: the fully resolved parameter set of a run.\n"
+       "# `bubbledem simulate THIS_FILE --out DIR` repeats it.\n";
+  for (const auto& k : model::keys()) s << k.name << " = " << json_to_toml_value(k.write(p)) << "\n";
+  return s.str();
+}
+
+std::vector<KeyDoc> config_documentation() {
+  Params defaults;
+  std::vector<KeyDoc> out;
+  for (const auto& k : model::keys())
+    out.push_back({k.name, json_to_toml_value(k.write(defaults)), k.unit, k.range, k.description});
+  return out;
+}
+
+}  // namespace bubbledem

@@ -1,0 +1,296 @@
+#include "model/registry.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <cstdio>
+#include <cstdlib>
+#include <sstream>
+
+#include "bubbledem/error.hpp"
+
+namespace bubbledem::model {
+namespace {
+
+constexpr double kDeg = 3.14159265358979323846 / 180;
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+struct Range {
+  double lo, hi;
+  bool lo_open, hi_open;
+  bool contains(double v) const {
+    return (lo_open ? v > lo : v >= lo) && (hi_open ? v < hi : v <= hi);
+  }
+  std::string text() const {
+    std::ostringstream s;
+    s << (lo_open ? "(" : "[") << lo << ", " << hi << (hi_open ? ")" : "]");
+    return s.str();
+  }
+};
+const Range kPositive{0, kInf, true, true};
+const Range kNonNegative{0, kInf, false, true};
+const Range kAny{-kInf, kInf, true, true};
+
+[[noreturn]] void bad(const std::string& where, const std::string& key, const std::string& msg) {
+  throw InputError(where + ": " + key + ": " + msg);
+}
+
+double read_number(const toml::node& n, const std::string& key, const std::string& where) {
+  auto v = n.value<double>();
+  if (!v || n.is_boolean() || n.is_string()) bad(where, key, "expected a number");
+  if (!std::isfinite(*v)) bad(where, key, "must be a finite number, got " + std::to_string(*v));
+  return *v;
+}
+
+// SI back to the key's unit, rounded to 14 significant digits so that 500e-6 m reads 500 um
+// rather than 500.00000000000006 (far below any physical tolerance).
+double in_unit(double si, double scale) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.14g", si / scale);
+  return std::strtod(buf, nullptr);
+}
+
+// A number given in `unit`, stored in SI as value * scale.
+Key number(std::string name, std::string unit, double Params::*field, double scale, Range r,
+           std::string description) {
+  Key k{name, unit, r.text(), std::move(description), nullptr, nullptr};
+  k.read = [=](Params& p, const toml::node& n, const std::string& where) {
+    double v = read_number(n, name, where);
+    if (!r.contains(v))
+      bad(where, name, "value " + std::to_string(v) + " is outside the allowed range " + r.text());
+    p.*field = v * scale;
+  };
+  k.write = [=](const Params& p) { return nlohmann::json(in_unit(p.*field, scale)); };
+  return k;
+}
+
+Key optional_number(std::string name, std::string unit, std::optional<double> Params::*field,
+                    double scale, Range r, std::string description) {
+  Key k{name, unit, r.text() + " or \"table2\"", std::move(description), nullptr, nullptr};
+  k.read = [=](Params& p, const toml::node& n, const std::string& where) {
+    if (n.is_string() && n.value<std::string>() == "table2") {
+      p.*field = std::nullopt;
+      return;
+    }
+    double v = read_number(n, name, where);
+    if (!r.contains(v))
+      bad(where, name, "value " + std::to_string(v) + " is outside the allowed range " + r.text());
+    p.*field = v * scale;
+  };
+  k.write = [=](const Params& p) {
+    return (p.*field) ? nlohmann::json(in_unit(*(p.*field), scale)) : nlohmann::json("table2");
+  };
+  return k;
+}
+
+template <typename E>
+Key choice(std::string name, E Params::*field, std::vector<std::pair<std::string, E>> options,
+           std::string description) {
+  std::string names;
+  for (auto& [s, e] : options) names += (names.empty() ? "" : " | ") + ("\"" + s + "\"");
+  Key k{name, "", names, std::move(description), nullptr, nullptr};
+  k.read = [=](Params& p, const toml::node& n, const std::string& where) {
+    auto s = n.value<std::string>();
+    if (!n.is_string() || !s) bad(where, name, "expected one of " + names);
+    for (auto& [text, e] : options)
+      if (text == *s) {
+        p.*field = e;
+        return;
+      }
+    bad(where, name, "\"" + *s + "\" is not one of " + names);
+  };
+  k.write = [=](const Params& p) {
+    for (auto& [text, e] : options)
+      if (e == p.*field) return nlohmann::json(text);
+    return nlohmann::json(nullptr);
+  };
+  return k;
+}
+
+Key force_switch(Force f) {
+  std::string name = std::string("forces.") + force_name(f);
+  int i = static_cast<int>(f);
+  Key k{name, "", "true | false", std::string("apply the ") + force_name(f) + " force",
+        nullptr, nullptr};
+  k.read = [=](Params& p, const toml::node& n, const std::string& where) {
+    if (!n.is_boolean()) bad(where, name, "expected true or false");
+    p.forces_on[i] = *n.value<bool>();
+  };
+  k.write = [=](const Params& p) { return nlohmann::json(p.forces_on[i]); };
+  return k;
+}
+
+Key shape_key() {
+  Key k{"shape.name", "", "\"sphere\" | shipped mesh name | mesh path",
+        "the particle: the analytic sphere, a mesh in assets/meshes, or a mesh file", nullptr,
+        nullptr};
+  k.read = [](Params& p, const toml::node& n, const std::string& where) {
+    auto s = n.value<std::string>();
+    if (!n.is_string() || !s || s->empty()) bad(where, "shape.name", "expected a non-empty string");
+    p.shape = *s;
+  };
+  k.write = [](const Params& p) { return nlohmann::json(p.shape); };
+  return k;
+}
+
+Key posture_key() {
+  Key k{"release.posture", "", "[0, 11]",
+        "index of the release orientation in the default posture set (ignored for the sphere)",
+        nullptr, nullptr};
+  k.read = [](Params& p, const toml::node& n, const std::string& where) {
+    auto v = n.value<int64_t>();
+    if (!n.is_integer() || !v) bad(where, "release.posture", "expected an integer in [0, 11]");
+    if (*v < 0 || *v > 11)
+      bad(where, "release.posture", std::to_string(*v) + " is outside the allowed range [0, 11]");
+    p.posture = static_cast<int>(*v);
+  };
+  k.write = [](const Params& p) { return nlohmann::json(p.posture); };
+  return k;
+}
+
+Key critical_thickness_key() {
+  Key k{"film.critical_thickness_nm", "nm", "\"schulze\" or (0, inf)",
+        "film rupture thickness h_crit: Schulze's correlation 23.3[1000(1-cos theta)]^0.16 nm, "
+        "or a fixed thickness",
+        nullptr, nullptr};
+  k.read = [](Params& p, const toml::node& n, const std::string& where) {
+    if (n.is_string()) {
+      if (n.value<std::string>() != "schulze")
+        bad(where, "film.critical_thickness_nm", "expected \"schulze\" or a thickness in nm");
+      p.critical_thickness_m = std::nullopt;
+      return;
+    }
+    double v = read_number(n, "film.critical_thickness_nm", where);
+    if (!(v > 0)) bad(where, "film.critical_thickness_nm", "must be > 0 nm");
+    p.critical_thickness_m = v * 1e-9;
+  };
+  k.write = [](const Params& p) {
+    return p.critical_thickness_m ? nlohmann::json(*p.critical_thickness_m * 1e9)
+                                  : nlohmann::json("schulze");
+  };
+  return k;
+}
+
+std::vector<Key> build() {
+  using P = Params;
+  std::vector<Key> v;
+  v.push_back(shape_key());
+  v.push_back(number("release.x0_um", "um", &P::x0_m, 1e-6, kNonNegative,
+                     "horizontal release offset of the centre of mass along +x"));
+  v.push_back(number("release.height_bubble_radii", "R_b", &P::release_height_bubble_radii, 1,
+                     Range{1, kInf, true, true}, "release height z0 of the centre of mass"));
+  v.push_back(posture_key());
+  v.push_back(number("particle.diameter_um", "um", &P::particle_diameter_m, 1e-6, kPositive,
+                     "volume-equivalent diameter d"));
+  v.push_back(number("particle.density_kg_m3", "kg/m^3", &P::particle_density_kg_m3, 1, kPositive,
+                     "particle density rho_p"));
+  v.push_back(number("bubble.radius_um", "um", &P::bubble_radius_m, 1e-6, kPositive,
+                     "bubble radius R_b (bubble fixed at the origin)"));
+  v.push_back(number("bubble.potential_mV", "mV", &P::bubble_potential_V, 1e-3, kAny,
+                     "bubble surface potential psi_b"));
+  v.push_back(number("liquid.density_kg_m3", "kg/m^3", &P::liquid_density_kg_m3, 1, kPositive,
+                     "liquid density rho_l"));
+  v.push_back(number("liquid.viscosity_Pa_s", "Pa s", &P::viscosity_Pa_s, 1, kPositive,
+                     "dynamic viscosity mu"));
+  v.push_back(number("liquid.surface_tension_N_m", "N/m", &P::surface_tension_N_m, 1, kPositive,
+                     "surface tension sigma"));
+  v.push_back(number("liquid.gravity_m_s2", "m/s^2", &P::gravity_m_s2, 1, kNonNegative,
+                     "gravitational acceleration g, along -z"));
+  v.push_back(number("liquid.debye_length_nm", "nm", &P::debye_length_m, 1e-9, kPositive,
+                     "Debye length 1/kappa"));
+  v.push_back(number("liquid.relative_permittivity", "", &P::relative_permittivity, 1, kPositive,
+                     "relative permittivity of water eps_r"));
+  v.push_back(number("chemistry.contact_angle_deg", "deg", &P::contact_angle_rad, kDeg,
+                     Range{0, 180, true, true}, "contact angle theta"));
+  v.push_back(optional_number("chemistry.particle_potential_mV", "mV", &P::particle_potential_V,
+                              1e-3, kAny, "particle surface potential psi_p"));
+  v.push_back(optional_number("chemistry.hamaker_J", "J", &P::hamaker_J, 1, kAny,
+                              "Hamaker constant A_132 (positive: attractive)"));
+  v.push_back(optional_number("chemistry.hydrophobic_constant_J", "J", &P::hydrophobic_constant_J,
+                              1, kNonNegative, "hydrophobic force constant K_132"));
+  v.push_back(number("contact.stiffness_N_m", "N/m", &P::contact_stiffness_N_m, 1, kPositive,
+                     "linear contact spring k"));
+  v.push_back(number("contact.restitution", "", &P::restitution, 1, Range{0, 1, true, true},
+                     "coefficient of restitution e (sets the dashpot eta)"));
+  v.push_back(critical_thickness_key());
+  v.push_back(number("film.lubrication_range_diameters", "d", &P::lubrication_range_diameters, 1,
+                     kPositive, "lubrication acts while h < h_L = this * d"));
+  v.push_back(number("film.surface_force_cutoff_nm", "nm", &P::surface_force_cutoff_m, 1e-9,
+                     kPositive, "surface forces use max(h, cutoff)"));
+  v.push_back(number("events.stable_alpha_rate_rad_s", "rad/s", &P::stable_alpha_rate_rad_s, 1,
+                     kPositive, "E: |d alpha/dt| below this ..."));
+  v.push_back(number("events.stable_duration_ms", "ms", &P::stable_duration_s, 1e-3, kPositive,
+                     "... for this long"));
+  v.push_back(number("run.rest_speed_um_s", "um/s", &P::rest_speed_m_s, 1e-6, kPositive,
+                     "an attached particle slower than this is at rest (end)"));
+  v.push_back(number("run.max_time_s", "s", &P::max_time_s, 1, kPositive,
+                     "simulated-time limit"));
+  v.push_back(choice("run.stop_at", &P::stop_at,
+                     {{"rest", StopAt::rest}, {"E", StopAt::stable_tpcl}, {"D", StopAt::rupture}},
+                     "end the run at rest (MODEL.md), or early at event E or D"));
+  v.push_back(choice("numerics.mode", &P::mode,
+                     {{"adaptive", StepMode::adaptive}, {"fixed", StepMode::fixed}},
+                     "time stepping"));
+  v.push_back(number("numerics.fixed_dt_s", "s", &P::fixed_dt_s, 1, kPositive,
+                     "time step in fixed mode (the paper's 1e-7 s)"));
+  v.push_back(number("numerics.max_dt_s", "s", &P::max_dt_s, 1, kPositive,
+                     "adaptive: largest step"));
+  v.push_back(number("numerics.min_dt_s", "s", &P::min_dt_s, 1, kPositive,
+                     "adaptive: smallest step"));
+  v.push_back(number("numerics.gap_fraction", "", &P::gap_fraction, 1, Range{0, 1, true, false},
+                     "adaptive: a step closes at most this fraction of the gap h"));
+  v.push_back(number("numerics.path_fraction", "R", &P::path_fraction, 1, Range{0, 1, true, false},
+                     "adaptive: a step moves the particle at most this fraction of R"));
+  v.push_back(number("numerics.max_rotation_rad", "rad", &P::max_rotation_rad, 1,
+                     Range{0, 1, true, false}, "adaptive: largest rotation per step"));
+  v.push_back(number("numerics.max_alpha_change_rad", "rad", &P::max_alpha_change_rad, 1,
+                     Range{0, 1, true, false}, "adaptive: largest change of alpha per step"));
+  v.push_back(number("output.sample_interval_s", "s", &P::sample_interval_s, 1, kPositive,
+                     "trajectory.csv row interval (rows at every event are added)"));
+  for (int i = 0; i < kForceCount; ++i) v.push_back(force_switch(static_cast<Force>(i)));
+  return v;
+}
+
+size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<size_t> row(b.size() + 1);
+  for (size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (size_t i = 1; i <= a.size(); ++i) {
+    size_t diag = row[0];
+    row[0] = i;
+    for (size_t j = 1; j <= b.size(); ++j) {
+      size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] != b[j - 1])});
+      diag = up;
+    }
+  }
+  return row[b.size()];
+}
+
+}  // namespace
+
+const std::vector<Key>& keys() {
+  static const std::vector<Key> all = build();
+  return all;
+}
+
+const Key* find_key(const std::string& name) {
+  for (const auto& k : keys())
+    if (k.name == name) return &k;
+  return nullptr;
+}
+
+std::string nearest_key(const std::string& name) {
+  const Key* best = nullptr;
+  size_t best_d = std::numeric_limits<size_t>::max();
+  for (const auto& k : keys()) {
+    size_t d = edit_distance(name, k.name);
+    // Also compare the part after the group, so "particle.diameter" finds "particle.diameter_um".
+    auto dot = k.name.find('.');
+    if (name.find('.') == std::string::npos && dot != std::string::npos)
+      d = std::min(d, edit_distance(name, k.name.substr(dot + 1)));
+    if (d < best_d) best_d = d, best = &k;
+  }
+  return best ? best->name : "";
+}
+
+}  // namespace bubbledem::model

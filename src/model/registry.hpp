@@ -1,0 +1,24 @@
+#pragma once
+// The table of configuration keys. Each entry knows how to read its value from a TOML node
+// into Params (with unit conversion and range check) and how to write it back out.
+#include <functional>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <toml++/toml.h>
+#include <vector>
+
+#include "bubbledem/params.hpp"
+
+namespace bubbledem::model {
+
+struct Key {
+  std::string name, unit, range, description;
+  std::function<void(Params&, const toml::node&, const std::string& where)> read;
+  std::function<nlohmann::json(const Params&)> write;  // in the key's unit
+};
+
+const std::vector<Key>& keys();
+const Key* find_key(const std::string& name);
+std::string nearest_key(const std::string& name);
+
+}  // namespace bubbledem::model

@@ -1,0 +1,123 @@
+#include "bubbledem/physics/force_model.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "bubbledem/physics/forces.hpp"
+
+namespace bubbledem {
+namespace {
+
+using Eigen::Vector3d;
+
+struct Builder {
+  const Params& p;
+  ForceAssembly& a;
+  const Vector3d r;  // lever arm from the centre of mass to the closest point
+  const Vector3d n;
+
+  void at_centre(Force f, const Vector3d& force) {
+    if (!p.on(f)) return;
+    a.F.head<3>() += force;
+    a.normal_N[static_cast<int>(f)] = force.dot(n);
+  }
+  void normal_at_contact(Force f, double magnitude) {
+    if (!p.on(f)) return;
+    Vector3d force = magnitude * n;
+    a.F.head<3>() += force;
+    a.F.tail<3>() += r.cross(force);
+    a.normal_N[static_cast<int>(f)] = magnitude;
+  }
+  void normal_damping(Force f, double coefficient) {
+    if (!p.on(f) || coefficient <= 0) return;
+    a.C += coefficient * a.J.transpose() * a.J;
+    a.normal_damping[static_cast<int>(f)] += coefficient;
+  }
+  void normal_stiffness(Force f, double k) {
+    if (!p.on(f) || k <= 0) return;
+    a.K += k * a.J.transpose() * a.J;
+  }
+};
+
+void add_body_forces(Builder& b, const Params& p, const Derived& d, const FilmState& film) {
+  double g = p.gravity_m_s2;
+  b.at_centre(Force::gravity, {0, 0, forces::gravity_z_N(d.R, p.particle_density_kg_m3, g)});
+  b.at_centre(Force::buoyancy,
+              {0, 0, forces::buoyancy_z_N(d.R, p.liquid_density_kg_m3, g, film.alpha_rad)});
+  if (p.on(Force::drag)) {
+    Eigen::Matrix3d I = Eigen::Matrix3d::Identity();
+    b.a.C_drag.topLeftCorner<3, 3>() =
+        forces::stokes_drag_coefficient_N_s_m(p.viscosity_Pa_s, d.R) * I;
+    b.a.C_drag.bottomRightCorner<3, 3>() =
+        forces::rotational_drag_coefficient_N_m_s(p.viscosity_Pa_s, d.R) * I;
+  }
+}
+
+// Before rupture: lubrication, the EDLVO surface forces and the contact spring-dashpot.
+void add_film_forces(Builder& b, const Params& p, const Derived& d, double h) {
+  double h_s = std::max(h, p.surface_force_cutoff_m);
+  b.normal_damping(Force::lubrication, forces::lubrication_coefficient_N_s_m(
+                                           p.viscosity_Pa_s, d.R_star, h, h_s, d.h_L));
+  double vdw = forces::van_der_waals_N(d.A_J, d.R_star, h_s);
+  double edl = forces::double_layer_N(p.relative_permittivity, d.R_star, d.kappa_1_m, d.psi_p_V,
+                                      d.psi_b_V, h_s);
+  double hyd = forces::hydrophobic_N(d.K_J, d.R_star, h_s);
+  b.normal_at_contact(Force::van_der_waals, vdw);
+  b.normal_at_contact(Force::double_layer, edl);
+  b.normal_at_contact(Force::hydrophobic, hyd);
+  // |dF/dh|: 2F/h for the inverse-square laws, about kappa F for the double layer.
+  if (h > p.surface_force_cutoff_m)
+    b.a.surface_stiffness_N_m = (p.on(Force::van_der_waals) ? 2 * std::abs(vdw) / h : 0) +
+                                (p.on(Force::hydrophobic) ? 2 * std::abs(hyd) / h : 0) +
+                                (p.on(Force::double_layer) ? 2 * d.kappa_1_m * std::abs(edl) : 0);
+  if (h < 0) {
+    b.normal_at_contact(Force::contact, forces::contact_spring_N(p.contact_stiffness_N_m, h));
+    b.normal_stiffness(Force::contact, p.contact_stiffness_N_m);
+    b.normal_damping(Force::contact, d.eta_N_s_m);
+  }
+}
+
+// After rupture: capillary and pressure forces hold the particle; the dashpot stays on.
+void add_attached_forces(Builder& b, const Params& p, const Derived& d, const FilmState& film,
+                         const Gap& gap) {
+  double a = film.alpha_rad, theta = p.contact_angle_rad, sigma = p.surface_tension_N_m;
+  b.normal_at_contact(Force::capillary, forces::capillary_N(d.R, sigma, a, theta));
+  b.normal_stiffness(Force::capillary, forces::capillary_stiffness_N_m(sigma, a, theta));
+  // The contact line's centre lies on the interface sphere along n (exact for the sphere).
+  double z_tpcl = (p.bubble_radius_m + d.h_crit) * gap.n.z();
+  double H = p.bubble_radius_m - z_tpcl;
+  b.normal_at_contact(Force::pressure, forces::pressure_N(d.R, sigma, p.bubble_radius_m,
+                                                          p.liquid_density_kg_m3, p.gravity_m_s2,
+                                                          H, a));
+  b.normal_damping(Force::contact, d.eta_N_s_m);
+}
+
+}  // namespace
+
+ForceAssembly assemble_forces(const Params& p, const Derived& d, const ParticleState& s,
+                              const Gap& gap, const FilmState& film) {
+  ForceAssembly a;
+  Vector3d r = gap.c - s.x;
+  a.J << gap.n.transpose(), r.cross(gap.n).transpose();
+  Builder b{p, a, r, gap.n};
+  add_body_forces(b, p, d, film);
+  if (film.attached)
+    add_attached_forces(b, p, d, film, gap);
+  else
+    add_film_forces(b, p, d, gap.h_m);
+  return a;
+}
+
+std::array<double, kForceCount> normal_components(const ForceAssembly& a, const Vec6& u_new,
+                                                  const Eigen::Vector3d& n, const Derived& d,
+                                                  const Params& p) {
+  std::array<double, kForceCount> out = a.normal_N;
+  double v_n = a.J.dot(u_new);
+  for (int i = 0; i < kForceCount; ++i) out[i] -= a.normal_damping[i] * v_n;
+  if (p.on(Force::drag))
+    out[static_cast<int>(Force::drag)] =
+        -forces::stokes_drag_coefficient_N_s_m(p.viscosity_Pa_s, d.R) * u_new.head<3>().dot(n);
+  return out;
+}
+
+}  // namespace bubbledem

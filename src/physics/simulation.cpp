@@ -1,0 +1,153 @@
+#include "bubbledem/physics/simulation.hpp"
+
+#include <Eigen/Cholesky>
+#include <cmath>
+#include <sstream>
+
+#include "bubbledem/error.hpp"
+#include "bubbledem/physics/forces.hpp"
+#include "bubbledem/physics/step_control.hpp"
+
+namespace bubbledem {
+namespace {
+
+btVector3 bt(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
+Eigen::Vector3d eig(const btVector3& v) { return {v.x(), v.y(), v.z()}; }
+
+// The fictitious forces of motion described in spherical coordinates about the bubble centre:
+// m (|v_t|^2 / r) e_r (centrifugal) and -m (v_r / r) v_t (Coriolis), see advance_about_bubble.
+Eigen::Vector3d spherical_frame_force(const Eigen::Vector3d& x, const Eigen::Vector3d& v,
+                                      double m) {
+  double r = x.norm();
+  Eigen::Vector3d e = x / r;
+  double v_r = v.dot(e);
+  Eigen::Vector3d v_t = v - v_r * e;
+  return m * (v_t.squaredNorm() / r * e - v_r / r * v_t);
+}
+
+// Moves the centre radially by dt v_r and along a great circle by dt |v_t|, carrying the new
+// velocity with it. A straight step would raise the gap by |v_t|^2 dt^2 / 2r per step, a
+// spurious drift that at dt ~ 1e-5 s rivals the film's own drainage; in spherical
+// coordinates the gap changes by exactly dt v_r, and the fictitious forces restore the
+// straight-line dynamics.
+void advance_about_bubble(Eigen::Vector3d& x, Eigen::Vector3d& v_new,
+                          const Eigen::Vector3d& v_mean, double dt) {
+  double r = x.norm();
+  Eigen::Vector3d e = x / r;
+  double v_r = v_mean.dot(e);
+  Eigen::Vector3d v_t = v_mean - v_r * e, axis = e.cross(v_t);
+  double r_new = r + dt * v_r;
+  if (axis.norm() > 0) {
+    Eigen::AngleAxisd turn(dt * v_t.norm() / (0.5 * (r + r_new)), axis.normalized());
+    e = turn * e;
+    v_new = turn * v_new;
+  }
+  x = r_new * e;
+}
+
+}  // namespace
+
+Simulation::Simulation(const Params& p, const Shape& shape, const Eigen::Quaterniond& q,
+                       const Eigen::Vector3d& x0)
+    : p_(p), d_(derive(p, shape.equivalent_radius_m)), R_circ_(shape.circumscribed_radius_m) {
+  collision_shape_ = make_collision_shape(shape);
+  inertia_local_ = d_.mass_kg * shape.inertia_per_mass_m2;
+  // Exact mass and principal inertia from the polyhedron, never Bullet's bounding-box
+  // estimate (calculateLocalInertia); no sleeping, no damping (MODEL.md section 8).
+  btRigidBody::btRigidBodyConstructionInfo info(d_.mass_kg, nullptr, collision_shape_.get(),
+                                                bt(inertia_local_));
+  info.m_linearDamping = info.m_angularDamping = 0;
+  info.m_linearSleepingThreshold = info.m_angularSleepingThreshold = 0;
+  body_ = std::make_unique<btRigidBody>(info);
+  body_->setActivationState(DISABLE_DEACTIVATION);
+  btTransform pose(btQuaternion(q.x(), q.y(), q.z(), q.w()), bt(x0));
+  body_->setCenterOfMassTransform(pose);
+  gap_query_ = std::make_unique<GapQuery>(*collision_shape_, p.bubble_radius_m);
+  update_contact();
+}
+
+Simulation::~Simulation() = default;
+
+ParticleState Simulation::state() const {
+  return {eig(body_->getCenterOfMassPosition()), eig(body_->getLinearVelocity()),
+          eig(body_->getAngularVelocity())};
+}
+
+Eigen::Quaterniond Simulation::orientation() const {
+  btQuaternion q = body_->getOrientation();
+  return Eigen::Quaterniond(q.w(), q.x(), q.y(), q.z());
+}
+
+Mat6 Simulation::mass_matrix() const {
+  const btMatrix3x3& b = body_->getCenterOfMassTransform().getBasis();
+  Eigen::Matrix3d R;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) R(i, j) = b[i][j];
+  Mat6 M = Mat6::Zero();
+  M.topLeftCorner<3, 3>() = d_.mass_kg * Eigen::Matrix3d::Identity();
+  M.bottomRightCorner<3, 3>() = R * inertia_local_.asDiagonal() * R.transpose();
+  return M;
+}
+
+// The gap at the current pose, film rupture (MODEL.md section 4) and the central angle.
+void Simulation::update_contact() {
+  gap_ = (*gap_query_)(body_->getCenterOfMassTransform());
+  ruptured_now_ = false;
+  if (!film_.attached && gap_.h_m <= d_.h_crit) film_.attached = ruptured_now_ = true;
+  double alpha_old = film_.alpha_rad;
+  film_.alpha_rad = film_.attached ? forces::central_angle_rad(d_.h_crit - gap_.h_m, d_.R) : 0;
+  alpha_rate_ = dt_ > 0 ? (film_.alpha_rad - alpha_old) / dt_ : 0;
+}
+
+double Simulation::choose_dt(const ForceAssembly& a) const {
+  if (p_.mode == StepMode::fixed) return p_.fixed_dt_s;
+  ParticleState s = state();
+  Vec6 u;
+  u << s.v, s.omega;
+  StepLimits lim{s.v.norm(), s.omega.norm(), a.J.dot(u), gap_.h_m, alpha_rate_};
+  return adaptive_dt(p_, d_, a, film_.attached, lim);
+}
+
+void Simulation::set_velocity(const Vec6& u) {
+  body_->setLinearVelocity(bt(u.head<3>()));
+  body_->setAngularVelocity(bt(u.tail<3>()));
+}
+
+void Simulation::step() {
+  ParticleState s = state();
+  ForceAssembly a = assemble_forces(p_, d_, s, gap_, film_);
+  Mat6 M = mass_matrix();
+  Vec6 u;
+  u << s.v, s.omega;
+  // Euler's equations: the gyroscopic torque -omega x (I omega), explicit.
+  Eigen::Vector3d Iw = M.bottomRightCorner<3, 3>() * s.omega;
+  a.F.tail<3>() -= s.omega.cross(Iw);
+  a.F.head<3>() += spherical_frame_force(s.x, s.v, d_.mass_kg);
+  dt_ = choose_dt(a);
+  Mat6 A = M + dt_ * a.C + 0.5 * dt_ * a.C_drag + dt_ * dt_ * a.K;
+  Vec6 u_new = A.llt().solve((M - 0.5 * dt_ * a.C_drag) * u + dt_ * a.F);
+  if (!u_new.allFinite()) {
+    std::ostringstream msg;
+    msg << "non-finite velocity at t = " << t_ << " s, step " << steps_ << " (h = " << gap_.h_m
+        << " m)";
+    throw SimulationError(msg.str());
+  }
+  normal_N_ = normal_components(a, u_new, gap_.n, d_, p_);
+  // Rotation: Bullet's exponential-map update with the mean angular velocity.
+  Vec6 u_mean = 0.5 * (u + u_new);
+  u_mean.head<3>().setZero();
+  set_velocity(u_mean);
+  btTransform next;
+  body_->predictIntegratedTransform(dt_, next);
+  Eigen::Vector3d x = s.x, v_new = u_new.head<3>();
+  advance_about_bubble(x, v_new, 0.5 * (s.v + u_new.head<3>()), dt_);
+  next.setOrigin(bt(x));
+  body_->proceedToTransform(next);
+  u_new.head<3>() = v_new;
+  set_velocity(u_new);
+  t_ += dt_;
+  ++steps_;
+  update_contact();
+}
+
+}  // namespace bubbledem
