@@ -12,6 +12,7 @@ class StageDetector {
   // One sample per time step; alpha_rate is d alpha / dt over that step.
   void observe(const Sample& s, double alpha_rate, bool ruptured_now);
   void finish(const Sample& last);
+  void seed_terminal_speed(double v) { terminal_ = std::max(terminal_, v); }
 
   const Events& events() const { return events_; }
   double terminal_speed() const { return terminal_; }

@@ -62,8 +62,43 @@ Eigen::Quaterniond release_orientation(const Params& p, const Shape& shape) {
   return geometry::default_postures().at(p.posture);
 }
 
+namespace {
+
+Eigen::Vector3d release_point(const Params& p) {
+  return {p.x0_m, 0, p.release_height_bubble_radii * p.bubble_radius_m};
+}
+
+// Appends s to the decimated samples when it reaches the next sampling time.
+void decimate(std::vector<Sample>& out, const Sample& s, double interval, double& next) {
+  if (s.t_s < next) return;
+  out.push_back(s);
+  next = (std::floor(s.t_s / interval) + 1) * interval;
+}
+
+}  // namespace
+
+SettledStart settle_freely(const Params& params, const Shape& shape) {
+  Params p = params;
+  resolve_chemistry(p);
+  p.x0_m = 0;
+  Simulation sim(p, shape, release_orientation(p, shape), release_point(p));
+  double z_stop = p.bubble_radius_m + sim.derived().h_L + 2 * shape.circumscribed_radius_m;
+  SettledStart out;
+  out.samples.push_back(sample_of(sim));
+  double next_sample = p.sample_interval_s;
+  while (sim.state().x.z() > z_stop && sim.time_s() < p.max_time_s) {
+    sim.step();
+    Sample s = sample_of(sim);
+    out.max_speed_m_s = std::max(out.max_speed_m_s, s.speed());
+    decimate(out.samples, s, p.sample_interval_s, next_sample);
+  }
+  out.last = sample_of(sim);
+  out.steps = sim.steps();
+  return out;
+}
+
 TrajectoryResult run_trajectory(const Params& params, const Shape& shape,
-                                const ProgressFn& progress) {
+                                const ProgressFn& progress, const SettledStart* start) {
   auto wall_start = std::chrono::steady_clock::now();
   TrajectoryResult r;
   r.params = params;
@@ -72,21 +107,29 @@ TrajectoryResult run_trajectory(const Params& params, const Shape& shape,
   r.shape_name = shape.name;
   r.equivalent_radius_m = shape.equivalent_radius_m;
 
-  Eigen::Vector3d x0(p.x0_m, 0, p.release_height_bubble_radii * p.bubble_radius_m);
-  Simulation sim(p, shape, release_orientation(p, shape), x0);
+  Simulation sim(p, shape, release_orientation(p, shape), release_point(p));
   StageDetector det(sim.derived().h_L, p.stable_alpha_rate_rad_s, p.stable_duration_s);
-  r.samples.push_back(sample_of(sim));
-  double next_sample = p.sample_interval_s, next_progress = 0.05;
+  if (start) {
+    Eigen::Vector3d shift(p.x0_m, 0, 0);
+    for (Sample s : start->samples) r.samples.push_back((s.x += shift, s));
+    Sample last = start->last;
+    last.x += shift;
+    sim.set_state(last.t_s, start->steps, {last.x, last.v, last.omega}, last.q);
+    det.observe(last, 0, false);
+    r.max_speed_m_s = start->max_speed_m_s;
+    det.seed_terminal_speed(start->max_speed_m_s);
+  } else {
+    r.samples.push_back(sample_of(sim));
+  }
+  double next_sample = (std::floor(sim.time_s() / p.sample_interval_s) + 1) * p.sample_interval_s;
+  double next_progress = 0.05;
   std::optional<std::string> reason;
   while (!reason) {
     sim.step();
     Sample s = sample_of(sim);
     det.observe(s, sim.alpha_rate_rad_s(), sim.ruptured_this_step());
     r.max_speed_m_s = std::max(r.max_speed_m_s, s.speed());
-    if (s.t_s >= next_sample) {
-      r.samples.push_back(s);
-      next_sample = (std::floor(s.t_s / p.sample_interval_s) + 1) * p.sample_interval_s;
-    }
+    decimate(r.samples, s, p.sample_interval_s, next_sample);
     if (progress && s.t_s >= next_progress) {
       progress(s.t_s, det.current_stage());
       next_progress += 0.05;

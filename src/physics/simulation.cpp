@@ -68,6 +68,17 @@ Simulation::Simulation(const Params& p, const Shape& shape, const Eigen::Quatern
 
 Simulation::~Simulation() = default;
 
+void Simulation::set_state(double t_s, long steps, const ParticleState& s,
+                           const Eigen::Quaterniond& q) {
+  body_->setCenterOfMassTransform(btTransform(btQuaternion(q.x(), q.y(), q.z(), q.w()), bt(s.x)));
+  body_->setLinearVelocity(bt(s.v));
+  body_->setAngularVelocity(bt(s.omega));
+  t_ = t_s;
+  steps_ = steps;
+  dt_ = 0;
+  update_contact();
+}
+
 ParticleState Simulation::state() const {
   return {eig(body_->getCenterOfMassPosition()), eig(body_->getLinearVelocity()),
           eig(body_->getAngularVelocity())};

@@ -49,9 +49,22 @@ struct TrajectoryResult {
 // Called now and then with the simulated time (for progress displays).
 using ProgressFn = std::function<void(double t_s, int stage_guess)>;
 
-// Runs from release to the end rule. Throws SimulationError on a non-finite state.
+// Free settling is the same for every release offset x0 (the bubble does not act before B),
+// so a search over x0 can compute it once: released at x0 = 0, down to a height from which
+// no offset can be within the lubrication range yet, z = R_b + h_L + 2 R_circ.
+struct SettledStart {
+  std::vector<Sample> samples;  // at x0 = 0, to be shifted by x0
+  Sample last;
+  long steps = 0;
+  double max_speed_m_s = 0;
+};
+SettledStart settle_freely(const Params& p, const Shape& shape);
+
+// Runs from release (or from `start`, shifted to p.x0_m) to the end rule. Throws
+// SimulationError on a non-finite state.
 TrajectoryResult run_trajectory(const Params& p, const Shape& shape,
-                                const ProgressFn& progress = nullptr);
+                                const ProgressFn& progress = nullptr,
+                                const SettledStart* start = nullptr);
 
 // The release orientation: identity for the sphere, else the chosen default posture.
 Eigen::Quaterniond release_orientation(const Params& p, const Shape& shape);

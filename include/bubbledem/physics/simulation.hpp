@@ -20,6 +20,8 @@ class Simulation {
              const Eigen::Vector3d& x0);
   ~Simulation();
   void step();
+  // Continues from a given state (a shared free-settling prefix, see settle_freely).
+  void set_state(double t_s, long steps, const ParticleState& s, const Eigen::Quaterniond& q);
 
   double time_s() const { return t_; }
   long steps() const { return steps_; }
