@@ -60,13 +60,20 @@ class Quickhull {
  private:
   double height(int f, int i) const { return faces_[f].n.dot(p_[i]) - faces_[f].d; }
 
+  // Slots of deleted faces are reused, so memory stays proportional to the hull.
   int make_face(int a, int b, int c) {
     Face f;
     f.v = {a, b, c};
     f.n = (p_[b] - p_[a]).cross(p_[c] - p_[a]).normalized();
     f.d = f.n.dot(p_[a]);
-    faces_.push_back(std::move(f));
-    return int(faces_.size()) - 1;
+    if (free_.empty()) {
+      faces_.push_back(std::move(f));
+      return int(faces_.size()) - 1;
+    }
+    const int slot = free_.back();
+    free_.pop_back();
+    faces_[slot] = std::move(f);
+    return slot;
   }
 
   int farthest_from(const std::function<double(const Vector3d&)>& dist) const {
@@ -144,26 +151,30 @@ class Quickhull {
     std::vector<int> visible;
     std::vector<HorizonEdge> horizon;
     find_visible(f, eye, visible, horizon, 0);
+    std::vector<int> orphans;
+    for (int g : visible) {
+      for (int i : faces_[g].outside)
+        if (i != eye) orphans.push_back(i);
+      std::vector<int>().swap(faces_[g].outside);
+      free_.push_back(g);
+    }
     std::vector<int> fresh;
     for (const auto& h : horizon) fresh.push_back(make_face(h.a, h.b, eye));
     link(horizon, fresh);
-    std::vector<int> orphans;
-    for (int g : visible)
-      for (int i : faces_[g].outside)
-        if (i != eye) orphans.push_back(i);
-    for (int g : visible) faces_[g].outside.clear();
     assign(orphans, fresh);
   }
 
   // New face k spans horizon edge a_k -> b_k and the eye; the horizon is a closed loop.
   void link(const std::vector<HorizonEdge>& horizon, const std::vector<int>& fresh) {
-    std::unordered_map<int, int> starting_at;
-    for (size_t k = 0; k < horizon.size(); ++k) starting_at[horizon[k].a] = fresh[k];
+    std::vector<std::pair<int, int>> starting_at;  // (horizon vertex a_k, new face k), sorted
+    for (size_t k = 0; k < horizon.size(); ++k) starting_at.emplace_back(horizon[k].a, fresh[k]);
+    std::sort(starting_at.begin(), starting_at.end());
     for (size_t k = 0; k < horizon.size(); ++k) {
       const HorizonEdge& h = horizon[k];
       Face& nf = faces_[fresh[k]];
       nf.adj[0] = h.outer;
-      nf.adj[1] = starting_at.at(h.b);  // across b -> eye: the face whose edge starts at b
+      // Across b -> eye: the new face whose horizon edge starts at b.
+      nf.adj[1] = std::lower_bound(starting_at.begin(), starting_at.end(), std::pair(h.b, -1))->second;
       for (int e = 0; e < 3; ++e)
         if (faces_[h.outer].v[e] == h.b) faces_[h.outer].adj[e] = fresh[k];
     }
@@ -193,7 +204,8 @@ class Quickhull {
   std::string source_;
   double eps_ = 0;
   std::vector<Face> faces_;
-  std::vector<int> pending_;
+  std::vector<int> pending_;  // faces that may have outside points
+  std::vector<int> free_;     // reusable slots of deleted faces
 };
 
 }  // namespace

@@ -5,6 +5,7 @@
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace bubbledem::geometry {
@@ -21,14 +22,35 @@ double axis_sign(const Eigen::Vector3d& axis, const std::vector<Eigen::Vector3d>
   return axis[k] >= 0 ? 1.0 : -1.0;
 }
 
+// When the tensor is already diagonal (an axis-aligned box, a cube), the eigenvectors of
+// repeated moments are arbitrary: keep the input axes instead, ordered by ascending moment.
+bool already_diagonal(const Eigen::Matrix3d& inertia) {
+  const double off = std::abs(inertia(0, 1)) + std::abs(inertia(0, 2)) + std::abs(inertia(1, 2));
+  return off <= 1e-12 * inertia.trace();
+}
+
+Eigen::Matrix3d sorted_input_axes(const Eigen::Vector3d& moments) {
+  std::array<int, 3> order = {0, 1, 2};
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return moments[a] < moments[b]; });
+  Eigen::Matrix3d axes;
+  for (int i = 0; i < 3; ++i) axes.col(i) = Eigen::Vector3d::Unit(order[i]);
+  return axes;
+}
+
 }  // namespace
 
 PrincipalFrame principal_frame(const Eigen::Matrix3d& inertia,
                                const std::vector<Eigen::Vector3d>& points_about_centroid) {
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(inertia);
+  Eigen::Matrix3d v;
   PrincipalFrame frame;
-  frame.moments = solver.eigenvalues();
-  const Eigen::Matrix3d v = solver.eigenvectors();
+  if (already_diagonal(inertia)) {
+    v = sorted_input_axes(inertia.diagonal());
+    frame.moments = v.transpose() * inertia.diagonal();  // the diagonal, permuted
+  } else {
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(inertia);
+    frame.moments = solver.eigenvalues();
+    v = solver.eigenvectors();
+  }
   for (int i = 0; i < 2; ++i)
     frame.axes.col(i) = axis_sign(v.col(i), points_about_centroid) * v.col(i).normalized();
   frame.axes.col(2) = frame.axes.col(0).cross(frame.axes.col(1)).normalized();

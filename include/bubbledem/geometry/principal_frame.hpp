@@ -11,7 +11,8 @@ struct PrincipalFrame {
 };
 
 // Eigen-decomposition of a symmetric inertia tensor (about the centroid). Axis order: ascending
-// moments. Signs: axes 0 and 1 point to the side where the points (taken about the centroid)
+// moments. A tensor that is already diagonal keeps the input axes (sorted), since the
+// eigenvectors of repeated moments (a cube, a square prism) are otherwise arbitrary. Signs: axes 0 and 1 point to the side where the points (taken about the centroid)
 // reach farther; when both sides reach equally far (a symmetric body), the axis's largest
 // component is made positive. Axis 2 = axis 0 x axis 1, so the frame is right-handed.
 PrincipalFrame principal_frame(const Eigen::Matrix3d& inertia,

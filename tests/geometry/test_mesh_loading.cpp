@@ -1,0 +1,185 @@
+// Mesh files: formats, bad inputs, convexity descriptors, load_mesh_shape.
+#include <catch2/catch.hpp>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+
+#include "bubbledem/error.hpp"
+#include "bubbledem/geometry/descriptors.hpp"
+#include "bubbledem/geometry/mass_properties.hpp"
+#include "bubbledem/shape.hpp"
+#include "geometry/solids.hpp"
+
+using Catch::Matchers::Contains;
+using Catch::Matchers::WithinAbs;
+using Catch::Matchers::WithinRel;
+namespace geo = bubbledem::geometry;
+
+namespace {
+
+const char* kTetraObj = "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n";
+
+std::string ascii_stl_box() {
+  const auto h = solids::hull(solids::box_points(1, 2, 3));
+  std::string s = "solid box\n";
+  for (const auto& t : h.triangles) {
+    s += " facet normal 0 0 0\n  outer loop\n";
+    for (int k : t) {
+      char line[128];
+      std::snprintf(line, sizeof line, "   vertex %.17g %.17g %.17g\n", h.vertices[k].x(),
+                    h.vertices[k].y(), h.vertices[k].z());
+      s += line;
+    }
+    s += "  endloop\n endfacet\n";
+  }
+  return s + "endsolid box\n";
+}
+
+std::string ascii_ply_tetra() {
+  return "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\n"
+         "property float z\nelement face 4\nproperty list uchar int vertex_indices\nend_header\n"
+         "0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n";
+}
+
+}  // namespace
+
+TEST_CASE("OBJ, STL and PLY load to the same exact solids", "[geometry][load]") {
+  solids::TempDir dir("formats");
+  const auto obj = geo::describe_mesh(dir.file("tetra.obj", kTetraObj));
+  CHECK_THAT(obj.volume, WithinRel(1.0 / 6.0, 1e-12));
+  CHECK(obj.convex);
+  const auto ply = geo::describe_mesh(dir.file("tetra.ply", ascii_ply_tetra()));
+  CHECK_THAT(ply.volume, WithinRel(1.0 / 6.0, 1e-6));  // float coordinates
+  CHECK(ply.vertices == 4);
+  CHECK(ply.convex);
+  // STL repeats each corner per facet: the merge by position must bring 36 back to 8.
+  const auto stl = geo::describe_mesh(dir.file("box.stl", ascii_stl_box()));
+  CHECK(stl.vertices == 8);
+  CHECK(stl.faces == 12);
+  CHECK(stl.closed);
+  CHECK(stl.convex);
+  CHECK_THAT(stl.volume, WithinRel(6.0, 1e-6));
+  CHECK_THAT(stl.length, WithinRel(3.0, 1e-6));
+  CHECK_THAT(stl.intermediate, WithinRel(2.0, 1e-6));
+  CHECK_THAT(stl.shortest, WithinRel(1.0, 1e-6));
+  CHECK_THAT(stl.elongation, WithinRel(2.0 / 3.0, 1e-6));
+  CHECK_THAT(stl.flatness, WithinRel(0.5, 1e-6));
+  CHECK_THAT(stl.circumscribed_radius, WithinRel(std::sqrt(14.0) / 2, 1e-6));
+}
+
+TEST_CASE("L-shaped prism is non-convex with hull volume ratio 7/6", "[geometry][load]") {
+  const auto d = geo::describe_mesh(solids::source_path("tests/data/l_prism.obj"));
+  CHECK(d.closed);
+  CHECK_FALSE(d.convex);
+  CHECK_THAT(d.hull_volume_ratio, WithinRel(7.0 / 6.0, 1e-12));
+  CHECK_THAT(d.volume, WithinRel(3.5, 1e-12));  // the hull's
+  CHECK(d.vertices == 12);
+  CHECK(d.faces == 20);
+}
+
+TEST_CASE("an open mesh is reported as open, not convex", "[geometry][load]") {
+  solids::TempDir dir("open");
+  // The tetrahedron without its last face.
+  const auto d = geo::describe_mesh(
+      dir.file("open.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 1 4 3\n"));
+  CHECK_FALSE(d.closed);
+  CHECK_FALSE(d.convex);
+  CHECK(std::isnan(d.hull_volume_ratio));
+  CHECK_THAT(d.volume, WithinRel(1.0 / 6.0, 1e-12));
+}
+
+TEST_CASE("bad meshes give InputError naming the file", "[geometry][load]") {
+  solids::TempDir dir("bad");
+  auto fails = [](const std::string& path, const std::string& what) {
+    try {
+      geo::load_triangle_mesh(path);
+      bubbledem::load_mesh_shape(path, 1e-4);
+      FAIL("no InputError for " << path);
+    } catch (const bubbledem::InputError& e) {
+      CHECK_THAT(e.what(), Contains(path));
+      CHECK_THAT(e.what(), Contains(what));
+    }
+  };
+  fails((dir.path / "missing.obj").string(), "does not exist");
+  fails(dir.file("empty.obj", ""), "empty");
+  fails(dir.file("text.stl", "this is not a mesh, just words\n"), "");
+  fails(dir.file("junk.obj", "hello world\nthis is not a mesh\n"), "");
+  fails(dir.file("flat.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3\nf 1 3 4\n"), "coplanar");
+  fails(dir.file("nan.obj", "v 0 0 0\nv 1 0 0\nv 0 nan 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n"),
+        "non-finite");
+  fails(dir.file("inf.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 inf\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n"),
+        "non-finite");
+  fails(dir.file("three.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n"), "four non-coplanar");
+}
+
+TEST_CASE("load_mesh_shape: principal frame, equivalent diameter, Shape fields", "[geometry][load]") {
+  const double d = 1e-4;
+  const auto s = bubbledem::load_mesh_shape(solids::source_path("tests/data/l_prism.obj"), d);
+  CHECK(s.name == "l_prism");
+  CHECK_FALSE(s.is_sphere);
+  CHECK_THAT(s.volume_m3, WithinRel(std::numbers::pi * d * d * d / 6, 1e-12));
+  CHECK_THAT(s.equivalent_radius_m, WithinRel(d / 2, 1e-15));
+  geo::TriangleMesh m{s.vertices_m, s.triangles, {}};
+  const auto mp = geo::mass_properties(m);
+  CHECK(mp.centroid.norm() < 1e-12 * d);
+  CHECK(std::abs(mp.inertia(0, 1)) + std::abs(mp.inertia(0, 2)) + std::abs(mp.inertia(1, 2)) <
+        1e-10 * mp.inertia.trace());
+  CHECK((mp.inertia.diagonal() / mp.volume - s.inertia_per_mass_m2).norm() < 1e-12 * d * d);
+  CHECK(s.inertia_per_mass_m2[0] <= s.inertia_per_mass_m2[1]);
+  CHECK(s.inertia_per_mass_m2[1] <= s.inertia_per_mass_m2[2]);
+  CHECK_THAT(s.area_m2, WithinRel(geo::surface_area(m), 1e-12));
+  CHECK(geo::is_closed(m));
+}
+
+TEST_CASE("make_sphere is analytic", "[geometry][shape]") {
+  const auto s = bubbledem::make_sphere(1e-4);
+  CHECK(s.is_sphere);
+  CHECK(s.vertices_m.empty());
+  CHECK_THAT(s.equivalent_radius_m, WithinRel(5e-5, 1e-15));
+  CHECK_THAT(s.circumscribed_radius_m, WithinRel(5e-5, 1e-15));
+  CHECK_THAT(s.inertia_per_mass_m2[2], WithinRel(0.4 * 25e-10, 1e-15));
+  CHECK_THAT(s.area_m2, WithinRel(4 * std::numbers::pi * 25e-10, 1e-15));
+  CHECK_THAT(s.sphericity(), WithinRel(1.0, 1e-12));
+  CHECK_THROWS_AS(bubbledem::make_sphere(-1), bubbledem::InputError);
+}
+
+// Hidden (run with `bubbledem_tests "[.slow]"`): a ~1M-triangle sphere loads in seconds.
+TEST_CASE("a million-triangle mesh loads in seconds", "[.slow][geometry][load]") {
+  solids::TempDir dir("big");
+  const int nu = 1000, nv = 500;  // 2 * nu * (nv - 1) = 998000 triangles
+  std::string text;
+  text.reserve(60u * nu * nv);
+  char line[96];
+  for (int j = 1; j < nv; ++j)
+    for (int i = 0; i < nu; ++i) {
+      const double th = std::numbers::pi * j / nv, ph = 2 * std::numbers::pi * i / nu;
+      std::snprintf(line, sizeof line, "v %.9f %.9f %.9f\n", std::sin(th) * std::cos(ph),
+                    std::sin(th) * std::sin(ph), std::cos(th));
+      text += line;
+    }
+  text += "v 0 0 1\nv 0 0 -1\n";
+  const int north = nu * (nv - 1) + 1, south = north + 1;
+  auto id = [&](int j, int i) { return (j - 1) * nu + (i % nu) + 1; };
+  for (int i = 0; i < nu; ++i) {
+    text += "f " + std::to_string(north) + " " + std::to_string(id(1, i)) + " " + std::to_string(id(1, i + 1)) + "\n";
+    text += "f " + std::to_string(south) + " " + std::to_string(id(nv - 1, i + 1)) + " " + std::to_string(id(nv - 1, i)) + "\n";
+  }
+  for (int j = 1; j + 1 < nv; ++j)
+    for (int i = 0; i < nu; ++i) {
+      text += "f " + std::to_string(id(j, i)) + " " + std::to_string(id(j + 1, i)) + " " + std::to_string(id(j + 1, i + 1)) + "\n";
+      text += "f " + std::to_string(id(j, i)) + " " + std::to_string(id(j + 1, i + 1)) + " " + std::to_string(id(j, i + 1)) + "\n";
+    }
+  const auto path = dir.file("big.obj", text);
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto d = geo::describe_mesh(path);
+  const auto s = bubbledem::load_mesh_shape(path, 1e-4);
+  const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  WARN("describe_mesh + load_mesh_shape of " << d.faces << " triangles: " << secs << " s");
+  CHECK(d.faces == 2 * nu * (nv - 1));
+  CHECK(d.closed);
+  CHECK(d.convex);
+  CHECK_THAT(d.sphericity, WithinAbs(1.0, 1e-4));
+  CHECK(secs < 20);
+  CHECK(s.vertices_m.size() == size_t(d.vertices));
+}
