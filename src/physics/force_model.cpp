@@ -108,6 +108,17 @@ ForceAssembly assemble_forces(const Params& p, const Derived& d, const ParticleS
   return a;
 }
 
+void use_midpoint_gap(ForceAssembly& a, const Params& p, const Derived& d, double h, double v_n,
+                      double dt) {
+  const int i = static_cast<int>(Force::lubrication);
+  if (a.normal_damping[i] <= 0) return;
+  double h_mid = std::max(h + 0.5 * dt * v_n, 0.5 * h);
+  double c = forces::lubrication_coefficient_N_s_m(
+      p.viscosity_Pa_s, d.R_star, h_mid, std::max(h_mid, p.surface_force_cutoff_m), d.h_L);
+  a.C += (c - a.normal_damping[i]) * a.J.transpose() * a.J;
+  a.normal_damping[i] = c;
+}
+
 std::array<double, kForceCount> normal_components(const ForceAssembly& a, const Vec6& u_new,
                                                   const Eigen::Vector3d& n, const Derived& d,
                                                   const Params& p) {

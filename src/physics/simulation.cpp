@@ -135,6 +135,7 @@ void Simulation::step() {
   a.F.tail<3>() -= s.omega.cross(Iw);
   a.F.head<3>() += spherical_frame_force(s.x, s.v, d_.mass_kg);
   dt_ = choose_dt(a);
+  use_midpoint_gap(a, p_, d_, gap_.h_m, a.J.dot(u), dt_);
   Mat6 A = M + dt_ * a.C + 0.5 * dt_ * a.C_drag + dt_ * dt_ * a.K;
   Vec6 u_new = A.llt().solve((M - 0.5 * dt_ * a.C_drag) * u + dt_ * a.F);
   if (!u_new.allFinite()) {
@@ -144,14 +145,12 @@ void Simulation::step() {
     throw SimulationError(msg.str());
   }
   normal_N_ = normal_components(a, u_new, gap_.n, d_, p_);
-  // Rotation: Bullet's exponential-map update with the mean angular velocity.
-  Vec6 u_mean = 0.5 * (u + u_new);
-  u_mean.head<3>().setZero();
-  set_velocity(u_mean);
+  // Rotation: Bullet's exponential-map update; translation: about the bubble centre.
+  set_velocity(u_new);
   btTransform next;
   body_->predictIntegratedTransform(dt_, next);
   Eigen::Vector3d x = s.x, v_new = u_new.head<3>();
-  advance_about_bubble(x, v_new, 0.5 * (s.v + u_new.head<3>()), dt_);
+  advance_about_bubble(x, v_new, u_new.head<3>(), dt_);
   next.setOrigin(bt(x));
   body_->proceedToTransform(next);
   u_new.head<3>() = v_new;

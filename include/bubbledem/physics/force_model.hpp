@@ -9,7 +9,9 @@
 // is then stable for any dt however stiff lubrication gets (MODEL.md section 8: its
 // relaxation time is ~2e-8 s at h = 0.5 nm; implicit Euler damps it without ringing), and
 // second order in the Stokes relaxation (time m / 6 pi mu R = 1.8 ms) that sets the
-// accuracy of settling and sliding. The pose advances with the mean velocity (u + u')/2.
+// accuracy of settling and sliding. The pose advances with u'. Lubrication, whose
+// coefficient varies as 1/h, is evaluated at the step's mid-point gap (use_midpoint_gap):
+// at the start-of-step gap, drainage would run ~gap_fraction too fast.
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <array>
@@ -45,6 +47,10 @@ struct ForceAssembly {
 
 ForceAssembly assemble_forces(const Params& p, const Derived& d, const ParticleState& s,
                               const Gap& gap, const FilmState& film);
+
+// Re-evaluates the lubrication coefficient at the gap h + v_n dt / 2 (kept above h / 2).
+void use_midpoint_gap(ForceAssembly& a, const Params& p, const Derived& d, double h, double v_n,
+                      double dt);
 
 // The normal component of every force at the end of a step, with damping terms evaluated
 // at the new velocity u' (what the step actually applied).
