@@ -19,9 +19,11 @@
 #include <cstdint>
 #include <cstdio>
 #include <numbers>
+#include <numeric>
 #include <random>
 #include <stdexcept>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "bubbledem/geometry/convex_hull.hpp"
@@ -172,11 +174,35 @@ double solve_stretch(const geo::TriangleMesh& base, const Habit& h) {
   return 0.5 * (lo + hi);
 }
 
+// A canonical order (vertices lexicographic, each face starting at its lowest index, faces
+// sorted), so the file does not depend on the hull algorithm's internal order.
+void canonicalise(geo::TriangleMesh& m) {
+  std::vector<int> order(m.vertices.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::sort(order.begin(), order.end(), [&](int a, int b) {
+    const auto &p = m.vertices[a], &q = m.vertices[b];
+    return std::tie(p.x(), p.y(), p.z()) < std::tie(q.x(), q.y(), q.z());
+  });
+  std::vector<int> rank(order.size());
+  std::vector<Vector3d> vertices;
+  for (size_t i = 0; i < order.size(); ++i) rank[order[i]] = int(i), vertices.push_back(m.vertices[order[i]]);
+  m.vertices = std::move(vertices);
+  for (auto& loop : m.polygons) {
+    for (int& i : loop) i = rank[i];
+    std::rotate(loop.begin(), std::min_element(loop.begin(), loop.end()), loop.end());
+  }
+  std::sort(m.polygons.begin(), m.polygons.end());
+  m.triangles.clear();
+  for (const auto& loop : m.polygons)
+    for (size_t i = 1; i + 1 < loop.size(); ++i) m.triangles.push_back({loop[0], loop[i], loop[i + 1]});
+}
+
 void build(const Habit& h, const std::string& outdir) {
   const geo::TriangleMesh base = intersect_halfspaces(habit_planes(h));
   const double t = solve_stretch(base, h);
   geo::TriangleMesh mesh = geo::to_principal_frame(stretched(base, h, t));
   geo::scale_mesh(mesh, geo::scale_to_diameter(geo::mass_properties(mesh).volume, 100.0));
+  canonicalise(mesh);
   char line[256];
   std::snprintf(line, sizeof line, "habit: %s; seed %llu; stretch t = %.6f; sphericity %.4f",
                 h.description, (unsigned long long)h.seed, t, sphericity_of(mesh));
