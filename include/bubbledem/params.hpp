@@ -27,6 +27,8 @@ const char* force_name(Force f);
 enum class StepMode { adaptive, fixed };
 enum class StopAt { rest, stable_tpcl, rupture };  // "rest" | "E" | "D"
 
+// Defaults are written as (value in the key's unit) * (unit in SI), exactly as a key is read,
+// so that a run's written experiment.toml repeats it bit for bit.
 struct Params {
   // Shape and release.
   std::string shape = "sphere";  // "sphere", a shipped mesh name, or a mesh path
@@ -35,19 +37,19 @@ struct Params {
   int posture = 0;                         // index into the default posture set
 
   // Particle, bubble, liquid.
-  double particle_diameter_m = 100e-6;
+  double particle_diameter_m = 100 * 1e-6;
   double particle_density_kg_m3 = 3300;
-  double bubble_radius_m = 500e-6;
-  double bubble_potential_V = -45e-3;
+  double bubble_radius_m = 500 * 1e-6;
+  double bubble_potential_V = -45 * 1e-3;
   double liquid_density_kg_m3 = 1000;
   double viscosity_Pa_s = 1e-3;
   double surface_tension_N_m = 0.072;
   double gravity_m_s2 = 9.8;
-  double debye_length_m = 96e-9;
+  double debye_length_m = 96 * 1e-9;
   double relative_permittivity = 78.5;
 
   // Chemistry (MODEL.md Table 2 supplies these for its three contact angles).
-  double contact_angle_rad = 55.4 * 3.14159265358979323846 / 180;
+  double contact_angle_rad = 55.4 * (3.14159265358979323846 / 180);
   std::optional<double> particle_potential_V;
   std::optional<double> hamaker_J;
   std::optional<double> hydrophobic_constant_J;
@@ -59,12 +61,12 @@ struct Params {
   // Film.
   std::optional<double> critical_thickness_m;  // empty: Schulze's correlation
   double lubrication_range_diameters = 1;      // h_L = this * d
-  double surface_force_cutoff_m = 0.5e-9;
+  double surface_force_cutoff_m = 0.5 * 1e-9;
 
   // Events and end of run.
   double stable_alpha_rate_rad_s = 1;
-  double stable_duration_s = 1e-3;
-  double rest_speed_m_s = 1e-6;
+  double stable_duration_s = 1 * 1e-3;
+  double rest_speed_m_s = 1 * 1e-6;
   double max_time_s = 2;
   StopAt stop_at = StopAt::rest;
 
@@ -80,6 +82,13 @@ struct Params {
 
   // Output.
   double sample_interval_s = 1e-4;
+
+  // Critical-offset search (MODEL.md section 6). The bisection runs on a grid of
+  // critical_tolerance_m, so its answer does not depend on where the bracket started;
+  // 0.25 um is about 0.03 deg of collision angle (dphi/dx0 ~ 0.13 deg/um for the sphere).
+  double critical_tolerance_m = 0.25e-6;
+  double critical_start_width_m = 8e-6;  // half-width of a bracket started from a guess
+  double collision_angle_tolerance_deg = 0.01;  // simulate --collision-angle-deg
 
   std::array<bool, kForceCount> forces_on{true, true, true, true, true,
                                           true, true, true, true, true};

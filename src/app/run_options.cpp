@@ -1,10 +1,18 @@
 #include "app/run_options.hpp"
 
 #include <cmath>
+#include <cstdio>
 
 #include "bubbledem/config.hpp"
 
 namespace bubbledem::app {
+namespace {
+std::string exact(double v) {  // all 17 digits: the key reads back the very same double
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
+}
+}  // namespace
 
 void RunOptions::add_to(CLI::App& cmd) {
   cmd.add_option("experiment", experiment, "experiment file (TOML); keys: `bubbledem config --defaults`")
@@ -23,14 +31,13 @@ Params RunOptions::resolve() const {
   if (!experiment.empty()) apply_experiment_file(p, experiment);
   if (!shape.empty()) apply_setting(p, "shape.name=\"" + shape + "\"");
   if (theta_deg) {
-    apply_setting(p, "chemistry.contact_angle_deg=" + std::to_string(*theta_deg));
-    p.contact_angle_rad = *theta_deg * 3.14159265358979323846 / 180;
+    apply_setting(p, "chemistry.contact_angle_deg=" + exact(*theta_deg));
     for (double row : {35.6, 55.4, 85.7})
       if (std::abs(*theta_deg - row) < 1e-9) {
         p.particle_potential_V = p.hamaker_J = p.hydrophobic_constant_J = std::nullopt;
       }
   }
-  if (x0_um) apply_setting(p, "release.x0_um=" + std::to_string(*x0_um));
+  if (x0_um) apply_setting(p, "release.x0_um=" + exact(*x0_um));
   if (posture) apply_setting(p, "release.posture=" + std::to_string(*posture));
   for (const auto& s : settings) apply_setting(p, s);
   validate(p);

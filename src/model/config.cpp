@@ -36,11 +36,7 @@ std::string json_to_toml_value(const nlohmann::json& v) {
   if (v.is_string()) return "\"" + v.get<std::string>() + "\"";
   if (v.is_boolean()) return v.get<bool>() ? "true" : "false";
   if (v.is_number_integer()) return std::to_string(v.get<long long>());
-  std::ostringstream s;
-  s.precision(17);
-  double d = v.get<double>();
-  s << d;
-  std::string out = s.str();
+  std::string out = v.dump();  // the shortest text that reads back as the same double
   if (out.find_first_of(".eE") == std::string::npos) out += ".0";
   return out;
 }

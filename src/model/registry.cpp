@@ -247,6 +247,12 @@ std::vector<Key> build() {
                      Range{0, 1, true, false}, "adaptive: largest change of alpha per step"));
   v.push_back(number("output.sample_interval_s", "s", &P::sample_interval_s, 1, kPositive,
                      "trajectory.csv row interval (rows at every event are added)"));
+  v.push_back(number("critical.tolerance_um", "um", &P::critical_tolerance_m, 1e-6, kPositive,
+                     "critical offset R_c: width of the final bisection bracket (grid step)"));
+  v.push_back(number("critical.start_width_um", "um", &P::critical_start_width_m, 1e-6,
+                     kPositive, "half-width of a bracket started from a neighbouring case's R_c"));
+  v.push_back(number("critical.angle_tolerance_deg", "deg", &P::collision_angle_tolerance_deg, 1,
+                     kPositive, "simulate --collision-angle-deg: accepted error of phi"));
   for (int i = 0; i < kForceCount; ++i) v.push_back(force_switch(static_cast<Force>(i)));
   return v;
 }

@@ -138,12 +138,7 @@ void Simulation::step() {
   use_midpoint_gap(a, p_, d_, gap_.h_m, a.J.dot(u), dt_);
   Mat6 A = M + dt_ * a.C + 0.5 * dt_ * a.C_drag + dt_ * dt_ * a.K;
   Vec6 u_new = A.llt().solve((M - 0.5 * dt_ * a.C_drag) * u + dt_ * a.F);
-  if (!u_new.allFinite()) {
-    std::ostringstream msg;
-    msg << "non-finite velocity at t = " << t_ << " s, step " << steps_ << " (h = " << gap_.h_m
-        << " m)";
-    throw SimulationError(msg.str());
-  }
+  check_finite(u_new, "velocity");
   normal_N_ = normal_components(a, u_new, gap_.n, d_, p_);
   // Rotation: Bullet's exponential-map update; translation: about the bubble centre.
   set_velocity(u_new);
@@ -158,6 +153,17 @@ void Simulation::step() {
   t_ += dt_;
   ++steps_;
   update_contact();
+  Vec6 pose_check;
+  pose_check << x, gap_.h_m, std::sqrt(u_new.squaredNorm()), film_.alpha_rad;
+  check_finite(pose_check, "position, gap or speed");
+}
+
+void Simulation::check_finite(const Vec6& values, const char* what) const {
+  if (values.allFinite()) return;
+  std::ostringstream msg;
+  msg << "non-finite " << what << " at t = " << t_ << " s, step " << steps_
+      << " (last gap h = " << gap_.h_m << " m, dt = " << dt_ << " s)";
+  throw SimulationError(msg.str());
 }
 
 }  // namespace bubbledem

@@ -41,6 +41,7 @@ class Simulation {
   Mat6 mass_matrix() const;
   void update_contact();
   void set_velocity(const Vec6& u);
+  void check_finite(const Vec6& values, const char* what) const;
 
   Params p_;
   Derived d_;

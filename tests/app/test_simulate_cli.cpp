@@ -1,0 +1,102 @@
+// The `simulate` and `config` commands as a user runs them: outputs, and every bad input
+// rejected with a clear message, a non-zero exit and nothing written.
+#include <catch2/catch.hpp>
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sys/wait.h>
+
+using Catch::Matchers::Contains;
+namespace fs = std::filesystem;
+
+namespace {
+struct Run {
+  int code;
+  std::string output;
+};
+
+Run run_cli(const std::string& args) {
+  std::string cmd = std::string(BUBBLEDEM_BINARY) + " " + args + " 2>&1";
+  Run r{0, ""};
+  FILE* pipe = popen(cmd.c_str(), "r");
+  std::array<char, 4096> buf;
+  while (size_t n = fread(buf.data(), 1, buf.size(), pipe)) r.output.append(buf.data(), n);
+  r.code = WEXITSTATUS(pclose(pipe));
+  return r;
+}
+
+fs::path fresh_dir(const std::string& name) {
+  fs::path d = fs::temp_directory_path() / ("bubbledem_cli_" + name);
+  fs::remove_all(d);
+  return d;
+}
+
+void expect_rejected(const std::string& args, const std::string& message) {
+  fs::path out = fresh_dir("rejected");
+  Run r = run_cli("simulate " + args + " --out " + out.string());
+  INFO(args << "\n" << r.output);
+  CHECK(r.code != 0);
+  CHECK_THAT(r.output, Contains(message));
+  CHECK_FALSE(fs::exists(out));
+}
+}  // namespace
+
+TEST_CASE("simulate writes the trajectory, the summary and a repeatable experiment", "[cli]") {
+  fs::path out = fresh_dir("ok");
+  Run r = run_cli("simulate --x0-um 200 --set run.stop_at=D --out " + out.string());
+  REQUIRE(r.code == 0);
+  std::ifstream csv(out / "trajectory.csv");
+  std::string header;
+  std::getline(csv, header);
+  for (const char* column : {"t_s", "x_m", "speed_mm_s", "qw", "h_m", "alpha_deg", "stage",
+                             "F_lubrication_N", "F_capillary_N"})
+    CHECK_THAT(header, Contains(column));
+  nlohmann::json s = nlohmann::json::parse(std::ifstream(out / "summary.json"));
+  for (const char* key : {"captured", "collision_angle_deg", "speed_at_collision_mm_s",
+                          "terminal_velocity_mm_s", "induction_time_ms", "t_B_s", "t_C_s", "t_D_s",
+                          "t_E_s", "steps", "wall_time_s", "parameters"})
+    CHECK(s.contains(key));
+  CHECK(s["captured"] == true);
+  CHECK(s["parameters"]["release.x0_um"] == 200.0);
+
+  // The written experiment repeats the run exactly.
+  fs::path again = fresh_dir("again");
+  REQUIRE(run_cli("simulate " + (out / "experiment.toml").string() + " --out " + again.string())
+              .code == 0);
+  nlohmann::json s2 = nlohmann::json::parse(std::ifstream(again / "summary.json"));
+  CHECK(s2["collision_angle_deg"] == s["collision_angle_deg"]);
+  CHECK(s2["t_D_s"] == s["t_D_s"]);
+  CHECK(s2["parameters"] == s["parameters"]);
+}
+
+TEST_CASE("simulate rejects bad input and leaves no output", "[cli]") {
+  expect_rejected("--set particle.diamter_um=80", "did you mean 'particle.diameter_um'");
+  expect_rejected("--set liquid.viscosity_Pa_s=-1", "liquid.viscosity_Pa_s");
+  expect_rejected("--theta-deg nan", "finite");
+  expect_rejected("--theta-deg 190", "(0, 180)");
+  expect_rejected("--theta-deg 70", "not a row of Table 2");
+  expect_rejected("--shape /nonexistent/particle.obj", "/nonexistent/particle.obj");
+  expect_rejected("--shape irregular-z", "irregular-z");
+  expect_rejected("/nonexistent/experiment.toml", "/nonexistent/experiment.toml");
+  expect_rejected("--posture 12", "[0, 11]");
+  fs::path empty = fs::temp_directory_path() / "bubbledem_cli_empty.obj";
+  std::ofstream(empty).close();
+  expect_rejected("--shape " + empty.string(), empty.string());
+}
+
+TEST_CASE("a non-finite state stops the run naming the time and step", "[cli]") {
+  expect_rejected("--set chemistry.hamaker_J=1e300", "non-finite");
+  expect_rejected("--set chemistry.hamaker_J=1e300", "step 1");
+}
+
+TEST_CASE("config --defaults lists every key with unit and range", "[cli]") {
+  Run r = run_cli("config --defaults");
+  CHECK(r.code == 0);
+  CHECK_THAT(r.output, Contains("particle.diameter_um") && Contains("forces.capillary") &&
+                           Contains("numerics.fixed_dt_s") && Contains("1e-07"));
+  Run help = run_cli("simulate --help");
+  CHECK(help.code == 0);
+  CHECK_THAT(help.output, Contains("--x0-um"));
+}
