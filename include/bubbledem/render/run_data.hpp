@@ -1,0 +1,44 @@
+#pragma once
+// A run directory as `bubbledem simulate` writes it, read back for rendering: the sampled
+// poses from trajectory.csv and the few parameters the pictures need from summary.json.
+#include <Eigen/Geometry>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace bubbledem::render {
+
+struct RunSample {
+  double t_s = 0;
+  Eigen::Vector3d x = Eigen::Vector3d::Zero();        // centre of mass, m
+  Eigen::Quaterniond q = Eigen::Quaterniond::Identity();  // principal frame -> world
+  Eigen::Vector3d omega = Eigen::Vector3d::Zero();    // rad/s
+  double speed_mm_s = 0, h_m = 0, alpha_deg = 0;
+  int stage = 1;
+  bool attached = false;
+  std::string event;  // "", "A", "B", ..., "end", or joined with '+'
+};
+
+struct RunData {
+  std::string dir;
+  std::string shape_name;  // summary.json parameters."shape.name"
+  double diameter_m = 0;
+  double bubble_radius_m = 0;
+  double contact_angle_deg = 0;
+  double critical_thickness_m = 0;  // the number, or Schulze's correlation
+  std::optional<double> t_B_s, t_C_s, t_D_s, t_E_s, t_end_s;
+  std::vector<RunSample> samples;  // in time order
+
+  double t_first() const { return samples.front().t_s; }
+  double t_last() const { return samples.back().t_s; }
+};
+
+// Reads DIR/trajectory.csv and DIR/summary.json. Throws InputError naming the file, line
+// and column for a missing directory or file, a header without a needed column, a
+// non-numeric or non-finite value, times out of order, or missing parameters.
+RunData load_run(const std::string& dir);
+
+// The columns of trajectory.csv that rendering needs.
+const std::vector<std::string>& required_trajectory_columns();
+
+}  // namespace bubbledem::render
