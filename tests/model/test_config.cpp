@@ -18,7 +18,7 @@ std::string temp_file(const std::string& name, const std::string& text) {
 }
 }  // namespace
 
-TEST_CASE("--set converts units to SI", "[config]") {
+TEST_CASE("a key=value setting converts units to SI", "[config]") {
   Params p;
   apply_setting(p, "particle.diameter_um=80");
   apply_setting(p, "bubble.potential_mV=-30");
