@@ -26,6 +26,9 @@ const char* force_name(Force f);
 
 enum class StepMode { adaptive, fixed };
 enum class StopAt { rest, stable_tpcl, rupture };  // "rest" | "E" | "D"
+// film.model: "paper" (MODEL.md, the default) | "surface" (docs/surface_model.md: surface
+// element integration over the rounded hull, lubrication with the local gap geometry).
+enum class FilmModel { paper, surface };
 
 // Defaults are written as (value in the key's unit) * (unit in SI), exactly as a key is read,
 // so that a run's written experiment.toml repeats it bit for bit.
@@ -35,6 +38,11 @@ struct Params {
   double x0_m = 0;               // release offset along +x
   double release_height_bubble_radii = 3;  // z0 = this * R_b
   int posture = 0;                         // index into the default posture set
+  // release.orientation_quat = [w, x, y, z]: overrides the posture when given (body -> world).
+  std::optional<std::array<double, 4>> release_orientation_wxyz;
+  // shape.edge_radius_um: the hull's edges and vertices are rounded by this radius r_e in the
+  // surface film model (the particle is hull + ball(r_e)); ignored by the paper model.
+  double edge_radius_m = 2 * 1e-6;
 
   // Particle, bubble, liquid.
   double particle_diameter_m = 100 * 1e-6;
@@ -62,6 +70,7 @@ struct Params {
   std::optional<double> critical_thickness_m;  // empty: Schulze's correlation
   double lubrication_range_diameters = 1;      // h_L = this * d
   double surface_force_cutoff_m = 0.5 * 1e-9;
+  FilmModel film_model = FilmModel::paper;
 
   // Events and end of run.
   double stable_alpha_rate_rad_s = 1;

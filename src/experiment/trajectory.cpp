@@ -58,6 +58,10 @@ void merge_event_rows(TrajectoryResult& r) {
 }  // namespace
 
 Eigen::Quaterniond release_orientation(const Params& p, const Shape& shape) {
+  if (p.release_orientation_wxyz) {
+    const auto& q = *p.release_orientation_wxyz;
+    return Eigen::Quaterniond(q[0], q[1], q[2], q[3]).normalized();
+  }
   if (shape.is_sphere) return Eigen::Quaterniond::Identity();
   return geometry::default_postures().at(p.posture);
 }

@@ -171,6 +171,35 @@ Key critical_thickness_key() {
   return k;
 }
 
+// release.orientation_quat: "posture" (use release.posture) or [w, x, y, z], normalized.
+Key orientation_key() {
+  const std::string name = "release.orientation_quat";
+  Key k{name, "", "\"posture\" | [w, x, y, z] (non-zero)",
+        "release orientation as a quaternion body -> world; overrides release.posture", nullptr,
+        nullptr};
+  k.read = [=](Params& p, const toml::node& n, const std::string& where) {
+    if (n.is_string() && n.value<std::string>() == "posture") {
+      p.release_orientation_wxyz = std::nullopt;
+      return;
+    }
+    const toml::array* a = n.as_array();
+    if (!a || a->size() != 4) bad(where, name, "expected \"posture\" or [w, x, y, z]");
+    std::array<double, 4> q{};
+    double norm2 = 0;
+    for (size_t i = 0; i < 4; ++i) {
+      q[i] = read_number(*a->get(i), name, where);
+      norm2 += q[i] * q[i];
+    }
+    if (!(norm2 > 0)) bad(where, name, "the quaternion must be non-zero");
+    p.release_orientation_wxyz = q;
+  };
+  k.write = [](const Params& p) {
+    if (!p.release_orientation_wxyz) return nlohmann::json("posture");
+    return nlohmann::json(*p.release_orientation_wxyz);
+  };
+  return k;
+}
+
 std::vector<Key> build() {
   using P = Params;
   std::vector<Key> v;
@@ -180,6 +209,10 @@ std::vector<Key> build() {
   v.push_back(number("release.height_bubble_radii", "R_b", &P::release_height_bubble_radii, 1,
                      Range{1, kInf, true, true}, "release height z0 of the centre of mass"));
   v.push_back(posture_key());
+  v.push_back(orientation_key());
+  v.push_back(number("shape.edge_radius_um", "um", &P::edge_radius_m, 1e-6, kNonNegative,
+                     "film.model = \"surface\": edge and vertex rounding radius r_e of the hull "
+                     "(docs/surface_model.md)"));
   v.push_back(number("particle.diameter_um", "um", &P::particle_diameter_m, 1e-6, kPositive,
                      "volume-equivalent diameter d"));
   v.push_back(number("particle.density_kg_m3", "kg/m^3", &P::particle_density_kg_m3, 1, kPositive,
@@ -217,6 +250,10 @@ std::vector<Key> build() {
                      kPositive, "lubrication acts while h < h_L = this * d"));
   v.push_back(number("film.surface_force_cutoff_nm", "nm", &P::surface_force_cutoff_m, 1e-9,
                      kPositive, "surface forces use max(h, cutoff)"));
+  v.push_back(choice("film.model", &P::film_model,
+                     {{"paper", FilmModel::paper}, {"surface", FilmModel::surface}},
+                     "film forces: the paper's (R* at the closest point) or surface element "
+                     "integration over the rounded hull (docs/surface_model.md)"));
   v.push_back(number("events.stable_alpha_rate_rad_s", "rad/s", &P::stable_alpha_rate_rad_s, 1,
                      kPositive, "E: |d alpha/dt| below this ..."));
   v.push_back(number("events.stable_duration_ms", "ms", &P::stable_duration_s, 1e-3, kPositive,

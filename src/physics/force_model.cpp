@@ -28,6 +28,13 @@ struct Builder {
     a.F.tail<3>() += r.cross(force);
     a.normal_N[static_cast<int>(f)] = magnitude;
   }
+  // A force whose line passes through the bubble centre, with its torque about the centre.
+  void through_bubble_centre(Force f, const Vector3d& force, const Vector3d& torque) {
+    if (!p.on(f)) return;
+    a.F.head<3>() += force;
+    a.F.tail<3>() += torque;
+    a.normal_N[static_cast<int>(f)] = force.dot(n);
+  }
   void normal_damping(Force f, double coefficient) {
     if (!p.on(f) || coefficient <= 0) return;
     a.C += coefficient * a.J.transpose() * a.J;
@@ -77,6 +84,27 @@ void add_film_forces(Builder& b, const Params& p, const Derived& d, double h) {
   }
 }
 
+// film.model = "surface": the same film forces from surface element integration over the
+// rounded hull; lubrication with the gap's effective radius R_eff instead of R*.
+void add_surface_film_forces(Builder& b, const Params& p, const Derived& d,
+                             const SurfaceFilm& surface, const ParticleState& s, const Gap& gap) {
+  double h = gap.h_m, h_s = std::max(h, p.surface_force_cutoff_m);
+  SurfaceFilmForces f = surface_film_forces(p, d, surface, s.x, gap);
+  b.a.lubrication_radius_m = f.lubrication_radius_m;
+  b.normal_damping(Force::lubrication, forces::lubrication_coefficient_N_s_m(
+                                           p.viscosity_Pa_s, f.lubrication_radius_m, h, h_s, d.h_L));
+  const Force laws[3] = {Force::van_der_waals, Force::double_layer, Force::hydrophobic};
+  // Every element force passes through the bubble centre: torque -x x F for each law.
+  for (int l = 0; l < 3; ++l)
+    b.through_bubble_centre(laws[l], f.force[l], -s.x.cross(f.force[l]));
+  b.a.surface_stiffness_N_m = f.stiffness_N_m;
+  if (h < 0) {
+    b.normal_at_contact(Force::contact, forces::contact_spring_N(p.contact_stiffness_N_m, h));
+    b.normal_stiffness(Force::contact, p.contact_stiffness_N_m);
+    b.normal_damping(Force::contact, d.eta_N_s_m);
+  }
+}
+
 // After rupture: capillary and pressure forces hold the particle; the dashpot stays on.
 void add_attached_forces(Builder& b, const Params& p, const Derived& d, const FilmState& film,
                          const Gap& gap) {
@@ -95,7 +123,7 @@ void add_attached_forces(Builder& b, const Params& p, const Derived& d, const Fi
 }  // namespace
 
 ForceAssembly assemble_forces(const Params& p, const Derived& d, const ParticleState& s,
-                              const Gap& gap, const FilmState& film) {
+                              const Gap& gap, const FilmState& film, const SurfaceFilm* surface) {
   ForceAssembly a;
   Vector3d r = gap.c - s.x;
   a.J << gap.n.transpose(), r.cross(gap.n).transpose();
@@ -103,6 +131,8 @@ ForceAssembly assemble_forces(const Params& p, const Derived& d, const ParticleS
   add_body_forces(b, p, d, film);
   if (film.attached)
     add_attached_forces(b, p, d, film, gap);
+  else if (surface && surface->geometry)
+    add_surface_film_forces(b, p, d, *surface, s, gap);
   else
     add_film_forces(b, p, d, gap.h_m);
   return a;
@@ -113,8 +143,9 @@ void use_midpoint_gap(ForceAssembly& a, const Params& p, const Derived& d, doubl
   const int i = static_cast<int>(Force::lubrication);
   if (a.normal_damping[i] <= 0) return;
   double h_mid = std::max(h + 0.5 * dt * v_n, 0.5 * h);
+  double radius = a.lubrication_radius_m > 0 ? a.lubrication_radius_m : d.R_star;
   double c = forces::lubrication_coefficient_N_s_m(
-      p.viscosity_Pa_s, d.R_star, h_mid, std::max(h_mid, p.surface_force_cutoff_m), d.h_L);
+      p.viscosity_Pa_s, radius, h_mid, std::max(h_mid, p.surface_force_cutoff_m), d.h_L);
   a.C += (c - a.normal_damping[i]) * a.J.transpose() * a.J;
   a.normal_damping[i] = c;
 }

@@ -4,13 +4,15 @@
 
 namespace bubbledem {
 
-std::unique_ptr<btConvexShape> make_collision_shape(const Shape& shape) {
+std::unique_ptr<btConvexShape> make_collision_shape(const Shape& shape, double margin_m) {
   if (shape.is_sphere) return std::make_unique<btSphereShape>(shape.equivalent_radius_m);
   auto hull = std::make_unique<btConvexHullShape>();
   for (const auto& v : shape.vertices_m) hull->addPoint(btVector3(v.x(), v.y(), v.z()), false);
   hull->recalcLocalAabb();
-  // Bullet's default margin (0.04 m) would dwarf a 0.1 mm particle; 0 is the exact polyhedron.
-  hull->setMargin(0);
+  // Bullet's default margin (0.04 m) would dwarf a 0.1 mm particle; 0 is the exact polyhedron
+  // (the paper model). The surface film model passes r_e: GJK then measures the rounded hull
+  // hull + ball(r_e), whose edges and vertices are cylinders and spheres of radius r_e.
+  hull->setMargin(margin_m);
   return hull;
 }
 

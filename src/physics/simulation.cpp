@@ -50,7 +50,12 @@ void advance_about_bubble(Eigen::Vector3d& x, Eigen::Vector3d& v_new,
 Simulation::Simulation(const Params& p, const Shape& shape, const Eigen::Quaterniond& q,
                        const Eigen::Vector3d& x0)
     : p_(p), d_(derive(p, shape.equivalent_radius_m)), R_circ_(shape.circumscribed_radius_m) {
-  collision_shape_ = make_collision_shape(shape);
+  // The surface film model's particle is the hull rounded by r_e (docs/surface_model.md);
+  // its mass and inertia stay the sharp hull's (r_e << R: a relative change ~ 3 r_e A / V R).
+  bool surface = p.film_model == FilmModel::surface && !shape.is_sphere;
+  collision_shape_ = make_collision_shape(shape, surface ? p.edge_radius_m : 0);
+  if (surface)
+    surface_ = std::make_unique<SurfaceGeometry>(make_surface_geometry(shape, p.edge_radius_m));
   inertia_local_ = d_.mass_kg * shape.inertia_per_mass_m2;
   // Exact mass and principal inertia from the polyhedron, never Bullet's bounding-box
   // estimate (calculateLocalInertia); no sleeping, no damping (MODEL.md section 8).
@@ -126,8 +131,15 @@ void Simulation::set_velocity(const Vec6& u) {
 
 void Simulation::step() {
   ParticleState s = state();
-  ForceAssembly a = assemble_forces(p_, d_, s, gap_, film_);
   Mat6 M = mass_matrix();
+  SurfaceFilm surface;
+  if (surface_) {
+    surface.geometry = surface_.get();
+    const btMatrix3x3& basis = body_->getCenterOfMassTransform().getBasis();
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) surface.rotation(i, j) = basis[i][j];
+  }
+  ForceAssembly a = assemble_forces(p_, d_, s, gap_, film_, surface_ ? &surface : nullptr);
   Vec6 u;
   u << s.v, s.omega;
   // Euler's equations: the gyroscopic torque -omega x (I omega), explicit.

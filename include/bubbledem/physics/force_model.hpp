@@ -18,6 +18,7 @@
 
 #include "bubbledem/params.hpp"
 #include "bubbledem/physics/gap.hpp"
+#include "bubbledem/physics/surface_forces.hpp"
 
 namespace bubbledem {
 
@@ -43,10 +44,15 @@ struct ForceAssembly {
   std::array<double, kForceCount> normal_damping{};
   std::array<double, kForceCount> normal_N{};  // explicit normal components (n . F)
   double surface_stiffness_N_m = 0;  // |dF/dh| of the explicit surface forces (step control)
+  double lubrication_radius_m = 0;   // film.model = "surface": R_eff (0: the paper's R*)
 };
 
+// With `surface` (film.model = "surface", a polyhedron), the film forces before rupture come
+// from surface element integration over the rounded hull (surface_forces.hpp); without it,
+// MODEL.md's laws with R* at the closest point.
 ForceAssembly assemble_forces(const Params& p, const Derived& d, const ParticleState& s,
-                              const Gap& gap, const FilmState& film);
+                              const Gap& gap, const FilmState& film,
+                              const SurfaceFilm* surface = nullptr);
 
 // Re-evaluates the lubrication coefficient at the gap h + v_n dt / 2 (kept above h / 2).
 void use_midpoint_gap(ForceAssembly& a, const Params& p, const Derived& d, double h, double v_n,

@@ -20,8 +20,9 @@ struct Gap {
 };
 
 // Bullet collision shape of a particle: btSphereShape for the sphere, otherwise a
-// btConvexHullShape of the principal-frame hull with margin 0 (the exact polyhedron).
-std::unique_ptr<btConvexShape> make_collision_shape(const Shape& shape);
+// btConvexHullShape of the principal-frame hull with margin 0 (the exact polyhedron), or
+// margin r_e (the hull rounded by a ball of radius r_e: film.model = "surface").
+std::unique_ptr<btConvexShape> make_collision_shape(const Shape& shape, double margin_m = 0);
 
 // The bubble is a btSphereShape at the origin, whose core is a point and whose margin is R_b:
 // GJK then works on point-versus-hull distances, which stay exact (no EPA) for any overlap

@@ -50,6 +50,8 @@ class Simulation {
   std::unique_ptr<btConvexShape> collision_shape_;
   std::unique_ptr<btRigidBody> body_;
   std::unique_ptr<GapQuery> gap_query_;
+  // film.model = "surface" (a polyhedron): the rounded hull's precomputed geometry.
+  std::unique_ptr<SurfaceGeometry> surface_;
   Gap gap_;
   FilmState film_;
   double t_ = 0, dt_ = 0, alpha_rate_ = 0;

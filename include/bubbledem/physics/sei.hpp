@@ -1,0 +1,61 @@
+#pragma once
+// Surface element integration (Bhattacharjee & Elimelech 1997) of the plate-plate laws
+// (plate_laws.hpp) over the facing surface of the rounded hull (surface_geometry.hpp), and
+// the effective radius of the gap for lubrication. docs/surface_model.md derives both.
+//
+// An element dA at world point p with outward normal n faces the bubble when n.m < 0,
+// m = p / |p| (the bubble centre is the origin); its local gap is h = |p| - R_b, and it
+// carries the force dF = P(h_s) (-n.m) dA m, h_s = max(h, cut-off): the disjoining pressure
+// times the element's area projected on the bubble's local tangent plane. Every dF points
+// through the bubble centre, so the torque about the centre of mass x is T = -x x F.
+// Elements are visited by adaptive subdivision of each face triangle and of parametric
+// triangles on the edge cylinders and vertex spheres: a triangle is split in four while its
+// gap varies by more than refine_fraction of its smallest gap; a leaf integrates with the
+// degree-2 rule (centroid 3/4, corners 1/12 each). Only triangles that may come within the
+// force range h < h_range are visited (bounds: plane distance for faces, distance from the
+// bubble centre for edges and vertices, then |centroid - corner| within a triangle).
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <array>
+
+#include "bubbledem/physics/surface_geometry.hpp"
+
+namespace bubbledem {
+
+struct SeiLaws {
+  double A_J = 0, K_J = 0;                                // Hamaker, hydrophobic constant
+  double eps_r = 78.5, kappa_1_m = 1, psi_p_V = 0, psi_b_V = 0;  // double layer
+  double cutoff_m = 0.5e-9;                               // h_s = max(h, cutoff)
+  bool van_der_waals = true, double_layer = true, hydrophobic = true;
+};
+
+struct SeiSettings {
+  double refine_fraction = 0.3;  // split while (h_max - h_min) > this * h_min
+  int max_depth = 20;
+  // Force range: h < h0 + max(range_gaps h0, range_debye / kappa) with h0 the smallest gap:
+  // the 1/h^3 pressures beyond it carry < (1/31)^2 = 0.1 % of a paraboloidal gap's force,
+  // the double layer e^{-7} < 0.1 %.
+  double range_gaps = 30, range_debye = 7;
+};
+
+struct SeiResult {
+  // Per law (van der Waals, double layer, hydrophobic): the integrated force, world frame.
+  std::array<Eigen::Vector3d, 3> force{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(),
+                                       Eigen::Vector3d::Zero()};
+  Eigen::Vector3d torque = Eigen::Vector3d::Zero();  // of their sum, about the centre of mass
+  // R_eff = (1 / (pi h0 (1 - (h0/h_range)^2))) * integral of (h0/h_s)^3 (-n.m) dA, h0 the gap:
+  // exactly R* for a paraboloidal gap h0 + r^2 / 2R* (the factor restores its tail beyond
+  // h_range), R_b for a flat face, sqrt(Rx Ry) for an elliptic gap h0 + x^2/2Rx + y^2/2Ry.
+  double lubrication_radius_m = 0;
+  double h_range_m = 0;
+  long leaves = 0, evaluations = 0;  // cost counters
+};
+
+// The pose: rotation body -> world, centre of mass x (world); h_min: the rounded hull's gap
+// (GJK), which sets h0 = max(h_min, cutoff) and the range.
+SeiResult integrate_surface(const SurfaceGeometry& g, const SeiLaws& laws,
+                            const Eigen::Matrix3d& rotation, const Eigen::Vector3d& x,
+                            double bubble_radius_m, double h_min_m,
+                            const SeiSettings& settings = {});
+
+}  // namespace bubbledem
