@@ -9,6 +9,7 @@
 #include "app/run_options.hpp"
 #include "bubbledem/experiment/trajectory.hpp"
 #include "bubbledem/io/run_writer.hpp"
+#include "bubbledem/io/vtk_writer.hpp"
 
 namespace bubbledem::app {
 namespace {
@@ -42,6 +43,29 @@ void print_summary(const TrajectoryResult& r, const std::string& out) {
   std::printf("wrote %s/trajectory.csv, summary.json, experiment.toml\n", out.c_str());
 }
 
+struct VtkOptions {
+  bool on = false;
+  double interval_ms = 1;
+};
+
+void add_vtk_options(CLI::App& cmd, VtkOptions& v) {
+  cmd.add_flag("--vtk", v.on,
+               "also write ParaView files to DIR/vtk/: particle.pvd (a time series of "
+               "particle_NNNNN.vtp polydata, metres and seconds) and bubble.vtp");
+  cmd.add_option("--vtk-interval-ms", v.interval_ms,
+                 "simulated time between VTK snapshots, ms (events are always written; 0: every "
+                 "sample)")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
+}
+
+void write_vtk(const TrajectoryResult& r, const Shape& shape, const std::string& out,
+               const VtkOptions& v) {
+  if (!v.on) return;
+  const size_t n = io::write_vtk_series(r, shape, out + "/vtk", v.interval_ms * 1e-3);
+  std::printf("wrote %s/vtk/particle.pvd (%zu time steps) and bubble.vtp\n", out.c_str(), n);
+}
+
 }  // namespace
 
 void register_simulate_command(CLI::App& app) {
@@ -50,12 +74,15 @@ void register_simulate_command(CLI::App& app) {
   opts->add_to(*cmd);
   cmd->add_option("--out", opts->out, "output directory (created; files replaced atomically)")
       ->required();
-  cmd->callback([opts]() {
+  auto vtk = std::make_shared<VtkOptions>();
+  add_vtk_options(*cmd, *vtk);
+  cmd->callback([opts, vtk]() {
     Params p = opts->resolve();
     Shape shape = resolve_shape(p.shape, p.particle_diameter_m);
     TrajectoryResult r = run_trajectory(p, shape, wall_clock_progress());
     io::write_run(r, opts->out);
     print_summary(r, opts->out);
+    write_vtk(r, shape, opts->out, *vtk);
   });
 }
 
