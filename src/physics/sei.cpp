@@ -178,6 +178,9 @@ void integrate_faces(Integrator& in, const SurfaceGeometry& g, double R_b) {
   }
 }
 
+// Each edge cylinder is cut into pieces about as long as its arc r_e Phi is wide (but no
+// shorter than r_e: a nearly flat edge is a thin strip), so that the four-way subdivision
+// keeps its triangles from needless splitting across; pieces out of range are skipped.
 void integrate_edges(Integrator& in, const SurfaceGeometry& g, double R_b) {
   const Vector3d& o = in.bubble_centre_body();
   double r_e = g.edge_radius_m;
@@ -189,8 +192,14 @@ void integrate_edges(Integrator& in, const SurfaceGeometry& g, double R_b) {
     Vector3d b = (e.n2 - e.n1.dot(e.n2) * e.n1).normalized();
     double phi = std::atan2(e.n2.dot(b), e.n2.dot(e.n1));
     EdgePatch patch{e.a, ev, e.n1, b, r_e, L * r_e};
-    in.triangle(patch, {0, 0, 0}, {1, 0, 0}, {1, phi, 0});
-    in.triangle(patch, {0, 0, 0}, {1, phi, 0}, {0, phi, 0});
+    int pieces = std::clamp(static_cast<int>(std::ceil(L / (r_e * std::max(phi, 1.0)))), 1, 4096);
+    for (int k = 0; k < pieces; ++k) {
+      double t0 = double(k) / pieces, t1 = double(k + 1) / pieces;
+      Vector3d mid = e.a + 0.5 * (t0 + t1) * ev;
+      if ((mid - o).norm() - 0.5 * (t1 - t0) * L - r_e - R_b > in.h_range()) continue;
+      in.triangle(patch, {t0, 0, 0}, {t1, 0, 0}, {t1, phi, 0});
+      in.triangle(patch, {t0, 0, 0}, {t1, phi, 0}, {t0, phi, 0});
+    }
   }
 }
 

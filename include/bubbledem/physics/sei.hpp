@@ -30,7 +30,7 @@ struct SeiLaws {
 };
 
 struct SeiSettings {
-  double refine_fraction = 0.3;  // split while (h_max - h_min) > this * h_min
+  double refine_fraction = 0.5;  // split while (h_max - h_min) > this * h_min
   int max_depth = 20;
   // Force range: h < h0 + max(range_gaps h0, range_debye / kappa) with h0 the smallest gap:
   // the 1/h^3 pressures beyond it carry < (1/31)^2 = 0.1 % of a paraboloidal gap's force,

@@ -1,0 +1,141 @@
+// The surface film model on a cube (issue 6, item 5): a rounded vertex against a flat face at
+// the same gap, by the ratio of the closed forms, and a cube that lands on a vertex ruptures
+// its film sooner than one that lands on a face.
+#include <catch2/catch.hpp>
+#include <Eigen/Geometry>
+#include <cmath>
+#include <sstream>
+
+#include "bubbledem/config.hpp"
+#include "bubbledem/experiment/trajectory.hpp"
+#include "bubbledem/physics/forces.hpp"
+#include "bubbledem/physics/gap.hpp"
+#include "bubbledem/physics/sei.hpp"
+
+using namespace bubbledem;
+using Catch::Detail::Approx;
+
+namespace {
+constexpr double R_b = 500e-6, r_e = 2e-6;
+
+SeiLaws table2_laws() {
+  SeiLaws l;
+  l.A_J = 8.75e-21;
+  l.K_J = 2.62e-19;
+  l.kappa_1_m = 1 / 96e-9;
+  l.psi_p_V = -25.2e-3;
+  l.psi_b_V = -45e-3;
+  return l;
+}
+
+// The rotation that points the body direction `down` along world -z.
+Eigen::Quaterniond pointing_down(const Eigen::Vector3d& down) {
+  return Eigen::Quaterniond::FromTwoVectors(down.normalized(), Eigen::Vector3d(0, 0, -1));
+}
+
+// The cube's first vertex, and the outward normal of its first triangle, in the body frame.
+Eigen::Vector3d a_vertex(const Shape& s) { return s.vertices_m[s.triangles[0][0]]; }
+Eigen::Vector3d a_face_normal(const Shape& s) {
+  const auto& t = s.triangles[0];
+  const auto &a = s.vertices_m[t[0]], &b = s.vertices_m[t[1]], &c = s.vertices_m[t[2]];
+  return (b - a).cross(c - a).normalized();
+}
+
+// The centre of mass straight above the bubble with the rounded hull at gap h (checked
+// with Bullet's GJK on the hull with margin r_e).
+Eigen::Vector3d centre_at_gap(const Shape& s, const Eigen::Quaterniond& q, double h) {
+  double support = 0;  // the hull's extent below its centre along world -z
+  for (const auto& v : s.vertices_m) support = std::max(support, -(q * v).z());
+  Eigen::Vector3d x(0, 0, R_b + h + r_e + support);
+  auto collision = make_collision_shape(s, r_e);
+  GapQuery query(*collision, R_b);
+  Gap g = query(btTransform(btQuaternion(q.x(), q.y(), q.z(), q.w()), btVector3(x.x(), x.y(), x.z())));
+  CHECK(g.h_m == Approx(h).epsilon(1e-6));
+  return x;
+}
+
+std::string quat_setting(const Eigen::Quaterniond& q) {
+  std::ostringstream s;
+  s.precision(17);
+  s << "release.orientation_quat=[" << q.w() << ", " << q.x() << ", " << q.y() << ", " << q.z()
+    << "]";
+  return s.str();
+}
+}  // namespace
+
+TEST_CASE("a rounded vertex against a flat face at the same gap: forces by R*_v / R_b, "
+          "lubrication by (R*_v / R_b)^2",
+          "[surface]") {
+  Shape cube = resolve_shape("cube", 100e-6);
+  SurfaceGeometry g = make_surface_geometry(cube, r_e);
+  const double R_v = r_e * R_b / (r_e + R_b);  // sphere r_e against sphere R_b
+  for (double h : {5e-9, 20e-9, 60e-9}) {
+    INFO("h = " << h);
+    Eigen::Quaterniond qv = pointing_down(a_vertex(cube)), qf = pointing_down(a_face_normal(cube));
+    SeiResult v = integrate_surface(g, table2_laws(), qv.toRotationMatrix(),
+                                    centre_at_gap(cube, qv, h), R_b, h);
+    SeiResult f = integrate_surface(g, table2_laws(), qf.toRotationMatrix(),
+                                    centre_at_gap(cube, qf, h), R_b, h);
+    INFO("leaves vertex " << v.leaves << ", face " << f.leaves);
+    // Face: plate against sphere, F = 2 pi R_b E(h); vertex: F = 2 pi R_v E(h).
+    for (int l : {0, 2}) {
+      CHECK(f.force[l].z() == Approx(2 * 3.14159265358979 * R_b *
+                                     (l == 0 ? -8.75e-21 : -2.62e-19) /
+                                     (12 * 3.14159265358979 * h * h))
+                                  .epsilon(0.02));
+      CHECK(v.force[l].z() / f.force[l].z() == Approx(R_v / R_b).epsilon(0.03));
+    }
+    // The double layer reaches 7 Debye lengths: beyond about 10 nm its zone on a vertex of
+    // r_e = 2 um spills over the vertex's normal cone onto the edges, where the sphere's
+    // closed form no longer holds (docs/surface_model.md); check it where it does.
+    if (h < 10e-9) CHECK(v.force[1].z() / f.force[1].z() == Approx(R_v / R_b).epsilon(0.03));
+    CHECK(f.lubrication_radius_m == Approx(R_b).epsilon(0.02));
+    CHECK(v.lubrication_radius_m == Approx(R_v).epsilon(0.03));
+    double c_v = forces::lubrication_coefficient_N_s_m(1e-3, v.lubrication_radius_m, h, h, 100e-6);
+    double c_f = forces::lubrication_coefficient_N_s_m(1e-3, f.lubrication_radius_m, h, h, 100e-6);
+    CHECK(c_v / c_f == Approx((R_v / R_b) * (R_v / R_b)).epsilon(0.06));
+  }
+}
+
+TEST_CASE("a cube landing on a vertex ruptures its film before the same cube landing on a face",
+          "[surface]") {
+  Shape cube = resolve_shape("cube", 100e-6);
+  auto run = [&](const Eigen::Vector3d& down) {
+    Params p;
+    for (std::string s : {std::string("shape.name=\"cube\""), std::string("film.model=\"surface\""),
+                          std::string("run.stop_at=\"D\""), std::string("release.x0_um=20"),
+                          quat_setting(pointing_down(down))})
+      apply_setting(p, s);
+    validate(p);
+    return run_trajectory(p, cube);
+  };
+  TrajectoryResult vertex = run(a_vertex(cube)), face = run(a_face_normal(cube));
+  REQUIRE(vertex.events.B);
+  REQUIRE(vertex.events.D);
+  REQUIRE(face.events.B);
+  double drain_vertex = vertex.events.D->t_s - vertex.events.B->t_s;
+  INFO("B to D: vertex " << drain_vertex << " s, face "
+                         << (face.events.D ? face.events.D->t_s - face.events.B->t_s : -1) << " s");
+  INFO("steps vertex " << vertex.steps << " (" << vertex.wall_time_s << " s), face " << face.steps
+                       << " (" << face.wall_time_s << " s)");
+  if (face.events.D) CHECK(drain_vertex < face.events.D->t_s - face.events.B->t_s);
+  CHECK(vertex.events.D->t_s < (face.events.D ? face.events.D->t_s : face.events.end->t_s));
+  INFO("face end: " << face.end_reason);
+  WARN("face end " << face.end_reason << "; B to D: vertex " << drain_vertex << " s; face "
+                         << (face.events.D ? face.events.D->t_s - face.events.B->t_s : -1) << " s");
+}
+
+TEST_CASE("SEI leaves and results against refine_fraction (prints; docs/surface_model.md)", "[.scan]") {
+  Shape cube = resolve_shape("cube", 100e-6);
+  SurfaceGeometry g = make_surface_geometry(cube, r_e);
+  for (double fr : {0.3, 0.5, 1.0, 2.0})
+    for (double h : {5e-9, 60e-9, 300e-9}) {
+      SeiSettings st;
+      st.refine_fraction = fr;
+      Eigen::Quaterniond qv = pointing_down(a_vertex(cube)), qf = pointing_down(a_face_normal(cube));
+      SeiResult v = integrate_surface(g, table2_laws(), qv.toRotationMatrix(), centre_at_gap(cube, qv, h), R_b, h, st);
+      SeiResult f = integrate_surface(g, table2_laws(), qf.toRotationMatrix(), centre_at_gap(cube, qf, h), R_b, h, st);
+      std::printf("fr %.1f h %.0e vertex leaves %ld evals %ld Fz %.5e Reff %.5e | face leaves %ld evals %ld Fz %.5e Reff %.5e\n", fr, h,
+                  v.leaves, v.evaluations, v.force[2].z(), v.lubrication_radius_m, f.leaves, f.evaluations, f.force[2].z(), f.lubrication_radius_m);
+    }
+}
