@@ -1,6 +1,7 @@
 // Marching triangles on the level set f(p) = |p| - radius over each (subdivided) hull facet.
 #include "bubbledem/render/contact_line.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace bubbledem::render {
@@ -13,9 +14,17 @@ struct Corner {
   double f;
 };
 
+// Where the edge a-b crosses the sphere exactly: the root in [0, 1] of |a + u (b - a)| = r,
+// with r = |a| - f(a).
 Eigen::Vector3d crossing(const Corner& a, const Corner& b) {
-  const double u = a.f / (a.f - b.f);
-  return a.p + u * (b.p - a.p);
+  const Eigen::Vector3d d = b.p - a.p;
+  const double r = a.p.norm() - a.f;
+  const double A = d.squaredNorm(), B = a.p.dot(d), C = a.p.squaredNorm() - r * r;
+  const double disc = std::sqrt(std::max(0.0, B * B - A * C));
+  double u = (-B + disc) / A;
+  if (u < 0 || u > 1) u = (-B - disc) / A;
+  if (!(u >= 0 && u <= 1)) u = a.f / (a.f - b.f);  // rounding at a tangency: linear estimate
+  return a.p + u * d;
 }
 
 // One segment where the sign of f changes across the triangle (none if it does not).
