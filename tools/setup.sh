@@ -19,3 +19,13 @@ if [ ${#missing[@]} -gt 0 ]; then
   $SUDO apt-get update -q
   DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -q "${missing[@]}"
 fi
+# ParaView (pvpython), for the test that opens `simulate --vtk` output with ParaView's own
+# reader; that test skips without it. About 130 MB to download, without recommends.
+# BUBBLEDEM_NO_PARAVIEW=1 leaves it out.
+if [ "${BUBBLEDEM_NO_PARAVIEW:-0}" != 1 ] && ! command -v pvpython >/dev/null 2>&1; then
+  SUDO=""
+  [ "$(id -u)" -eq 0 ] || SUDO="sudo"
+  [ ${#missing[@]} -gt 0 ] || $SUDO apt-get update -q
+  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -q --no-install-recommends \
+    paraview python3-paraview
+fi

@@ -1,0 +1,373 @@
+#!/usr/bin/python3
+"""The paper's plots from bubbledem output (Debian python3-matplotlib, Agg backend: no display).
+
+  tools/plot.py run RUN_DIR [--out DIR]       Figure 5 (gap h against time, log scale) and
+                                              Figure 7 (speed against time, stages A-F marked
+                                              and shaded) from `bubbledem simulate --out RUN_DIR`
+  tools/plot.py study STUDY_DIR [--out DIR]   Figures 11, 13, 14 (phi_c, P_cap, tau_c against
+                                              shape for each contact angle, error bars over
+                                              postures, the paper's values beside ours) from
+                                              `bubbledem study --out STUDY_DIR`
+  tools/plot.py montage IMG... --labels L... --out FILE   images side by side, labelled
+
+Every figure is written as PNG and SVG (--formats). Columns are read by name; a missing file
+or column stops with a message naming it.
+"""
+import argparse
+import csv
+import json
+import math
+import pathlib
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+STAGES = {
+    1: ("1 free settling (A-B)", "#dbe9f6"),
+    2: ("2 flow around the bubble (B-C)", "#fde7c8"),
+    3: ("3 sliding with a film (C-D)", "#e2f0d9"),
+    4: ("4 rupture, TPCL forms (D-E)", "#f8d0d0"),
+    5: ("5 sliding with a TPCL (E-F)", "#e6dcf2"),
+}
+SHAPE_ORDER = ["sphere"] + [f"irregular-{c}" for c in "abcdef"]
+THETA_COLORS = {35.6: "#1f77b4", 55.4: "#2ca02c", 85.7: "#d62728"}
+
+# MODEL.md section 10: the values the paper gives directly (all at theta = 55.4 deg).
+PAPER = {
+    "phi_c": {("irregular-a", 55.4): 51.12, ("irregular-f", 55.4): 57.73},
+    "phi_c_fig10": {("irregular-e", 55.4): 45.30},
+    "P_cap": {("irregular-a", 55.4): 55.83, ("irregular-f", 55.4): 67.50},
+    "tau_c": {("sphere", 55.4): 136.0, ("irregular-a", 55.4): 99.33, ("irregular-f", 55.4): 78.0},
+}
+
+# Each study quantity: (summary.csv mean column, summary.csv std column, study.csv column,
+# axis label, figure file stem).
+QUANTITIES = {
+    "phi_c": ("critical_angle_mean_deg", "critical_angle_std_deg", "critical_angle_deg",
+              "critical collision angle $\\varphi_c$ (deg)", "figure11_critical_angle"),
+    "P_cap": ("capture_probability_mean_percent", "capture_probability_std_percent",
+              "capture_probability_percent", "capture probability $P_{cap}$ (%)",
+              "figure13_capture_probability"),
+    "tau_c": ("critical_induction_time_mean_ms", "critical_induction_time_std_ms",
+              "critical_induction_time_ms", "critical induction time $\\tau_c$ (ms)",
+              "figure14_induction_time"),
+}
+
+
+class InputError(Exception):
+    pass
+
+
+def read_csv(path, required):
+    path = pathlib.Path(path)
+    if not path.is_file():
+        raise InputError(f"{path}: no such file")
+    with path.open(newline="") as f:
+        rows = list(csv.DictReader(f))
+        header = rows[0].keys() if rows else []
+    missing = [c for c in required if c not in header]
+    if not rows:
+        raise InputError(f"{path}: no data rows")
+    if missing:
+        raise InputError(f"{path}: missing column(s) {', '.join(missing)}")
+    return rows
+
+
+def number(row, col, path, line):
+    text = row[col].strip()
+    if text == "":
+        return math.nan
+    try:
+        return float(text)
+    except ValueError:
+        raise InputError(f"{path}:{line}: column {col}: '{text}' is not a number") from None
+
+
+def save(fig, out_dir, stem, formats):
+    out_dir.mkdir(parents=True, exist_ok=True)
+    written = []
+    for fmt in formats:
+        path = out_dir / f"{stem}.{fmt}"
+        tmp = path.with_name(f".{path.name}.tmp")
+        fig.savefig(tmp, format=fmt, dpi=150, bbox_inches="tight",
+                    metadata={"Date": None} if fmt == "svg" else None)
+        tmp.replace(path)
+        written.append(path)
+    plt.close(fig)
+    return written
+
+
+# ----------------------------------------------------------------------------- run figures
+
+RUN_COLUMNS = ["t_s", "speed_mm_s", "h_m", "alpha_deg", "stage", "event"]
+
+
+def load_run(run_dir):
+    run_dir = pathlib.Path(run_dir)
+    if not run_dir.is_dir():
+        raise InputError(f"{run_dir}: no such run directory")
+    path = run_dir / "trajectory.csv"
+    rows = read_csv(path, RUN_COLUMNS)
+    run = {c: [] for c in RUN_COLUMNS}
+    for i, r in enumerate(rows, start=2):
+        for c in RUN_COLUMNS[:-1]:
+            run[c].append(number(r, c, path, i))
+        run["event"].append(r["event"])
+    run["t_ms"] = [t * 1e3 for t in run["t_s"]]
+    summary_path = run_dir / "summary.json"
+    try:
+        run["summary"] = json.loads(summary_path.read_text())
+    except (OSError, ValueError) as e:
+        raise InputError(f"{summary_path}: {e}") from None
+    return run
+
+
+def stage_spans(run):
+    spans, start = [], 0
+    stages = run["stage"]
+    for i in range(1, len(stages) + 1):
+        if i == len(stages) or stages[i] != stages[start]:
+            spans.append((int(stages[start]), run["t_ms"][start], run["t_ms"][min(i, len(stages) - 1)]))
+            start = i
+    return spans
+
+
+def shade_stages(ax, run, with_labels):
+    seen = set()
+    for stage, a, b in stage_spans(run):
+        label, color = STAGES.get(stage, (f"stage {stage}", "#eeeeee"))
+        ax.axvspan(a, b, color=color, lw=0, label=label if with_labels and stage not in seen else None)
+        seen.add(stage)
+
+
+def event_points(run):
+    """(letter, t_ms, speed) for A-E and the end (the paper's F)."""
+    out = []
+    for t, v, ev in zip(run["t_ms"], run["speed_mm_s"], run["event"]):
+        for name in ev.split("+") if ev else []:
+            out.append(("F" if name == "end" else name, t, v))
+    return out
+
+
+def mark_events(ax, run, xlim=None):
+    for letter, t, v in event_points(run):
+        if xlim and not (xlim[0] <= t <= xlim[1]):
+            continue
+        ax.plot([t], [v], "o", color="black", ms=4, zorder=5)
+        ax.annotate(letter, (t, v), textcoords="offset points", xytext=(4, 6), fontsize=10,
+                    fontweight="bold")
+
+
+def title_of(run):
+    p = run["summary"].get("parameters", {})
+    phi = run["summary"].get("collision_angle_deg")
+    phi_text = f", $\\varphi$ = {phi:.2f}°" if isinstance(phi, (int, float)) else ""
+    return (f"{p.get('shape.name', '?')}, θ = {p.get('chemistry.contact_angle_deg', '?')}°, "
+            f"$x_0$ = {p.get('release.x0_um', '?')} µm{phi_text}")
+
+
+def zoom_window(run):
+    s = run["summary"]
+    tC, tE = s.get("t_C_s"), s.get("t_E_s") or s.get("t_D_s")
+    if tC is None or tE is None:
+        return None
+    pad = max(2.0, 0.15 * (tE - tC) * 1e3)
+    return (tC * 1e3 - pad, tE * 1e3 + pad)
+
+
+def figure7(run, out_dir, formats):
+    zoom = zoom_window(run)
+    fig, axes = plt.subplots(1, 2 if zoom else 1, figsize=(12 if zoom else 7, 4.2), squeeze=False)
+    for k, ax in enumerate(axes[0]):
+        shade_stages(ax, run, with_labels=(k == 0))
+        ax.plot(run["t_ms"], run["speed_mm_s"], color="black", lw=1.2)
+        lim = zoom if k == 1 else None
+        mark_events(ax, run, lim)
+        if lim:
+            ax.set_xlim(*lim)
+            ax.set_title("C to E, enlarged")
+        ax.set_xlabel("time (ms)")
+        ax.set_ylabel("speed |v| (mm/s)")
+    axes[0][0].set_title(title_of(run))
+    axes[0][0].set_xlim(run["t_ms"][0], run["t_ms"][-1])
+    fig.legend(loc="lower center", ncol=5, fontsize=8, frameon=False, bbox_to_anchor=(0.5, -0.06))
+    return save(fig, out_dir, "figure7_speed", formats)
+
+
+def figure5(run, out_dir, formats):
+    p = run["summary"].get("parameters", {})
+    t = [tm for tm, h in zip(run["t_ms"], run["h_m"]) if h > 0]
+    h = [hm * 1e9 for hm in run["h_m"] if hm > 0]
+    if not h:
+        raise InputError("the gap h is never positive: nothing to plot on a log scale")
+    fig, ax = plt.subplots(figsize=(8.5, 4.2))
+    shade_stages(ax, run, with_labels=True)
+    ax.semilogy(t, h, color="black", lw=1.2, label="gap h")
+    d_nm = p.get("particle.diameter_um", 100) * 1e3 * p.get("film.lubrication_range_diameters", 1)
+    ax.axhline(d_nm, color="#555", ls=":", lw=1, label="lubrication range $h_L$")
+    hc = p.get("film.critical_thickness_nm")
+    if not isinstance(hc, (int, float)):
+        theta = math.radians(p.get("chemistry.contact_angle_deg", 55.4))
+        hc = 23.3 * (1000 * (1 - math.cos(theta))) ** 0.16  # Schulze, MODEL.md section 4
+    ax.axhline(hc, color="#c00", ls="--", lw=1, label=f"$h_{{crit}}$ = {hc:.1f} nm")
+    ax.set_xlim(run["t_ms"][0], t[-1] + 0.08 * (t[-1] - run["t_ms"][0]))  # up to rupture
+    ax.set_xlabel("time (ms)")
+    ax.set_ylabel("gap h (nm)")
+    ax.set_title(title_of(run))
+    ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1), frameon=False)
+    return save(fig, out_dir, "figure5_gap", formats)
+
+
+# --------------------------------------------------------------------------- study figures
+
+
+def study_table(study_dir):
+    """{quantity: {(shape, theta): (mean, std)}} from summary.csv, or from study.csv."""
+    study_dir = pathlib.Path(study_dir)
+    if not study_dir.is_dir():
+        raise InputError(f"{study_dir}: no such study directory")
+    summary = study_dir / "summary.csv"
+    table = {q: {} for q in QUANTITIES}
+    if summary.is_file():
+        cols = ["shape", "theta_deg"] + [c for q in QUANTITIES.values() for c in q[:2]]
+        for i, r in enumerate(read_csv(summary, cols), start=2):
+            key = (r["shape"], number(r, "theta_deg", summary, i))
+            for q, (mean, std, *_rest) in QUANTITIES.items():
+                table[q][key] = (number(r, mean, summary, i), number(r, std, summary, i))
+        return table
+    study = study_dir / "study.csv"
+    if not study.is_file():
+        raise InputError(f"{study_dir}: neither summary.csv nor study.csv (run bubbledem study)")
+    cols = ["shape", "theta_deg"] + [q[2] for q in QUANTITIES.values()]
+    values = {q: {} for q in QUANTITIES}
+    for i, r in enumerate(read_csv(study, cols), start=2):
+        key = (r["shape"], number(r, "theta_deg", study, i))
+        for q, spec in QUANTITIES.items():
+            values[q].setdefault(key, []).append(number(r, spec[2], study, i))
+    for q, groups in values.items():
+        for key, v in groups.items():
+            v = [x for x in v if not math.isnan(x)]
+            mean = sum(v) / len(v) if v else math.nan
+            std = math.sqrt(sum((x - mean) ** 2 for x in v) / (len(v) - 1)) if len(v) > 1 else 0.0
+            table[q][key] = (mean, std)
+    return table
+
+
+def shape_positions(keys):
+    shapes = sorted({s for s, _ in keys}, key=lambda s: (SHAPE_ORDER.index(s) if s in SHAPE_ORDER else 99, s))
+    return shapes, {s: i for i, s in enumerate(shapes)}
+
+
+def study_figure(table, quantity, out_dir, formats):
+    mean_col, _std, _col, ylabel, stem = QUANTITIES[quantity]
+    data = table[quantity]
+    shapes, pos = shape_positions(data.keys())
+    thetas = sorted({t for _, t in data.keys()})
+    fig, ax = plt.subplots(figsize=(8, 4.5))
+    width = 0.22
+    for k, theta in enumerate(thetas):
+        offset = (k - (len(thetas) - 1) / 2) * width
+        xs, ys, es = [], [], []
+        for s in shapes:
+            if (s, theta) in data:
+                xs.append(pos[s] + offset)
+                ys.append(data[(s, theta)][0])
+                es.append(data[(s, theta)][1])
+        ax.errorbar(xs, ys, yerr=es, fmt="o-", capsize=3, ms=5, lw=1,
+                    color=THETA_COLORS.get(theta), label=f"bubbledem, θ = {theta:g}°")
+    paper_sets = [(PAPER.get(quantity, {}), "D", "paper")]
+    if quantity == "phi_c":
+        paper_sets.append((PAPER["phi_c_fig10"], "s", "paper, Figure 10"))
+    for values, marker, label in paper_sets:
+        xs, ys = [], []
+        for (s, theta), v in values.items():
+            if s in pos:
+                k = thetas.index(theta) if theta in thetas else 0
+                xs.append(pos[s] + (k - (len(thetas) - 1) / 2) * width)
+                ys.append(v)
+        if xs:
+            ax.plot(xs, ys, marker, mfc="none", mec="black", ms=9, mew=1.4, ls="none",
+                    label=f"{label} (θ = 55.4°)")
+    ax.set_xticks(range(len(shapes)), shapes, rotation=20)
+    ax.set_ylabel(ylabel)
+    ax.set_xlabel("shape (sphericity decreasing from a to f)")
+    ax.grid(axis="y", alpha=0.3)
+    ax.legend(fontsize=8)
+    ax.set_title(f"Figure {stem.split('_')[0][6:]}: mean ± std over postures ({mean_col})",
+                 fontsize=9)
+    return save(fig, out_dir, stem, formats)
+
+
+# ------------------------------------------------------------------------------- montage
+
+
+def montage(images, labels, out, columns):
+    if labels and len(labels) != len(images):
+        raise InputError("--labels: one label per image")
+    rows = math.ceil(len(images) / columns)
+    fig, axes = plt.subplots(rows, columns, figsize=(3 * columns, 3 * rows), squeeze=False)
+    for ax in axes.flat:
+        ax.axis("off")
+    for i, path in enumerate(images):
+        if not pathlib.Path(path).is_file():
+            raise InputError(f"{path}: no such image")
+        ax = axes.flat[i]
+        ax.imshow(plt.imread(path))
+        if labels:
+            ax.set_title(labels[i], fontsize=10)
+    out = pathlib.Path(out)
+    fig.tight_layout()
+    return save(fig, out.parent, out.stem, [out.suffix.lstrip(".") or "png"])
+
+
+# ----------------------------------------------------------------------------------- CLI
+
+
+def parse_args(argv):
+    ap = argparse.ArgumentParser(prog="tools/plot.py", description=__doc__,
+                                 formatter_class=argparse.RawDescriptionHelpFormatter)
+    sub = ap.add_subparsers(dest="command", required=True)
+    fmt_help = "comma-separated output formats (default png,svg)"
+    r = sub.add_parser("run", help="Figures 5 and 7 from a simulate run directory")
+    r.add_argument("run_dir", help="directory written by bubbledem simulate --out")
+    r.add_argument("--out", help="output directory (default RUN_DIR/plots)")
+    r.add_argument("--formats", default="png,svg", help=fmt_help)
+    s = sub.add_parser("study", help="Figures 11, 13, 14 from a study directory")
+    s.add_argument("study_dir", help="directory written by bubbledem study --out")
+    s.add_argument("--out", help="output directory (default STUDY_DIR/plots)")
+    s.add_argument("--formats", default="png,svg", help=fmt_help)
+    m = sub.add_parser("montage", help="images side by side with labels")
+    m.add_argument("images", nargs="+", help="PNG files")
+    m.add_argument("--labels", nargs="*", default=[], help="one title per image")
+    m.add_argument("--columns", type=int, default=3, help="images per row (default 3)")
+    m.add_argument("--out", required=True, help="output image file (.png or .svg)")
+    return ap.parse_args(argv)
+
+
+def main(argv):
+    a = parse_args(argv)
+    try:
+        if a.command == "run":
+            run = load_run(a.run_dir)
+            out = pathlib.Path(a.out or pathlib.Path(a.run_dir) / "plots")
+            formats = a.formats.split(",")
+            written = figure5(run, out, formats) + figure7(run, out, formats)
+        elif a.command == "study":
+            table = study_table(a.study_dir)
+            out = pathlib.Path(a.out or pathlib.Path(a.study_dir) / "plots")
+            written = [p for q in QUANTITIES for p in study_figure(table, q, out, a.formats.split(","))]
+        else:
+            written = montage(a.images, a.labels, a.out, a.columns)
+    except InputError as e:
+        print(f"plot.py: error: {e}", file=sys.stderr)
+        return 2
+    for p in written:
+        print(f"wrote {p}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))
