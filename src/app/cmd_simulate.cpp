@@ -7,6 +7,8 @@
 
 #include "app/commands.hpp"
 #include "app/run_options.hpp"
+#include "bubbledem/error.hpp"
+#include "bubbledem/experiment/collision_angle.hpp"
 #include "bubbledem/experiment/trajectory.hpp"
 #include "bubbledem/io/run_writer.hpp"
 #include "bubbledem/io/vtk_writer.hpp"
@@ -76,10 +78,23 @@ void register_simulate_command(CLI::App& app) {
       ->required();
   auto vtk = std::make_shared<VtkOptions>();
   add_vtk_options(*cmd, *vtk);
-  cmd->callback([opts, vtk]() {
+  auto phi_deg = std::make_shared<std::optional<double>>();
+  cmd->add_option("--collision-angle-deg", *phi_deg,
+                  "find the release offset x0 whose collision angle is this (degrees; "
+                  "bisection, phi grows with x0) and run it; excludes --x0-um");
+  cmd->callback([opts, phi_deg, vtk]() {
     Params p = opts->resolve();
     Shape shape = resolve_shape(p.shape, p.particle_diameter_m);
-    TrajectoryResult r = run_trajectory(p, shape, wall_clock_progress());
+    if (*phi_deg && opts->x0_um) throw InputError("--collision-angle-deg and --x0-um exclude each other");
+    std::optional<SettledStart> start;
+    if (*phi_deg) {
+      start = settle_freely(p, shape);
+      OffsetForAngle f = find_offset_for_angle(p, shape, **phi_deg, *start);
+      p.x0_m = f.x0_m;
+      std::printf("collision angle %.3f deg wanted: x0 = %.4f um gives %.3f deg (%d trajectories)\n",
+                  **phi_deg, f.x0_m * 1e6, f.angle_deg, f.trajectories);
+    }
+    TrajectoryResult r = run_trajectory(p, shape, wall_clock_progress(), start ? &*start : nullptr);
     io::write_run(r, opts->out);
     print_summary(r, opts->out);
     write_vtk(r, shape, opts->out, *vtk);
