@@ -7,6 +7,8 @@ namespace bubbledem::app {
 void register_simulate_command(CLI::App& app);
 void register_config_command(CLI::App& app);
 void register_shape_command(CLI::App& app);
+void register_critical_command(CLI::App& app);
+void register_study_command(CLI::App& app);
 void register_render_command(CLI::App& app);
 
 }  // namespace bubbledem::app

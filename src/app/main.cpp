@@ -15,6 +15,8 @@ int main(int argc, char** argv) {
   bubbledem::app::register_simulate_command(app);
   bubbledem::app::register_config_command(app);
   bubbledem::app::register_shape_command(app);
+  bubbledem::app::register_critical_command(app);
+  bubbledem::app::register_study_command(app);
   bubbledem::app::register_render_command(app);
   try {
     app.parse(argc, argv);

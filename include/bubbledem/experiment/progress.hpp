@@ -1,0 +1,28 @@
+#pragma once
+// Progress of a study on stderr: on a terminal one line redrawn in place (cases done of
+// total, elapsed, estimated time left); otherwise one log line per finished case.
+#include <chrono>
+#include <mutex>
+#include <string>
+
+namespace bubbledem::study {
+
+class Progress {
+ public:
+  // `done_before`: cases finished by an earlier (resumed) run; they do not count for the ETA.
+  Progress(int total, int done_before, bool terminal);
+  void case_done(const std::string& what);  // thread-safe
+  void finish();
+
+ private:
+  std::string status() const;
+  int total_, done_before_, done_now_ = 0;
+  bool terminal_;
+  std::chrono::steady_clock::time_point start_;
+  std::mutex mutex_;
+};
+
+// True if stderr is a terminal (isatty).
+bool stderr_is_terminal();
+
+}  // namespace bubbledem::study

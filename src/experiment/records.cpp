@@ -1,0 +1,121 @@
+#include "bubbledem/experiment/records.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace bubbledem::study {
+namespace {
+
+constexpr double kRadToDeg = 180 / 3.14159265358979323846;
+
+nlohmann::json ms_or_null(const std::optional<Sample>& s) {
+  return s ? nlohmann::json(s->t_s * 1e3) : nlohmann::json(nullptr);
+}
+nlohmann::json speed_or_null(const std::optional<Sample>& s) {
+  return s ? nlohmann::json(s->speed() * 1e3) : nlohmann::json(nullptr);
+}
+
+// MODEL.md section 5: stages 1..5 begin at A, B, C, D, E; count those whose start was seen.
+int stages_seen(const Events& e) {
+  return 1 + (e.B ? 1 : 0) + (e.C ? 1 : 0) + (e.D ? 1 : 0) + (e.E ? 1 : 0);
+}
+
+// How far the particle turned between film rupture and a stable TPCL (MODEL.md section 4:
+// an edge or vertex that attaches first exerts a torque).
+nlohmann::json rotation_D_to_E_deg(const Events& e) {
+  if (!e.D || !e.E) return nullptr;
+  return e.D->q.angularDistance(e.E->q) * kRadToDeg;
+}
+
+// Stage durations (ms): A-B, B-C, C-D, D-E, E-end.
+nlohmann::json stage_durations_ms(const Events& e) {
+  auto t = [](const std::optional<Sample>& s) { return s ? std::optional<double>(s->t_s) : std::nullopt; };
+  const std::optional<double> bounds[] = {0.0, t(e.B), t(e.C), t(e.D), t(e.E), t(e.end)};
+  nlohmann::json out = nlohmann::json::array();
+  for (int i = 0; i < 5; ++i)
+    out.push_back(bounds[i] && bounds[i + 1] ? nlohmann::json((*bounds[i + 1] - *bounds[i]) * 1e3)
+                                             : nlohmann::json(nullptr));
+  return out;
+}
+
+// Speeds at D, at each local extremum of the (sampled) speed between D and E, and at E.
+nlohmann::json speed_extrema_D_to_E(const TrajectoryResult& r) {
+  nlohmann::json out = nlohmann::json::array();
+  const Events& e = r.events;
+  if (!e.D || !e.E) return out;
+  std::vector<double> v;
+  for (const auto& s : r.samples)
+    if (s.t_s >= e.D->t_s && s.t_s <= e.E->t_s) v.push_back(s.speed() * 1e3);
+  for (size_t i = 0; i < v.size(); ++i) {
+    bool end = i == 0 || i + 1 == v.size();
+    if (end || (v[i] - v[i - 1]) * (v[i + 1] - v[i]) < 0) out.push_back(v[i]);
+  }
+  return out;
+}
+
+// The largest speed after C and the polar angle of the centre there.
+std::pair<double, double> max_speed_after_C(const TrajectoryResult& r) {
+  double best = 0, angle = 0;
+  if (!r.events.C) return {best, angle};
+  for (const auto& s : r.samples)
+    if (s.t_s >= r.events.C->t_s && s.speed() > best) {
+      best = s.speed();
+      angle = std::acos(std::clamp(s.x.z() / s.x.norm(), -1.0, 1.0)) * kRadToDeg;
+    }
+  return {best * 1e3, angle};
+}
+
+nlohmann::json event_fields(const TrajectoryResult& r) {
+  const Events& e = r.events;
+  return {{"terminal_velocity_mm_s", r.terminal_velocity_m_s * 1e3},
+          {"speed_at_collision_mm_s", speed_or_null(e.C)},
+          {"speed_at_D_mm_s", speed_or_null(e.D)},
+          {"speed_at_E_mm_s", speed_or_null(e.E)},
+          {"t_B_ms", ms_or_null(e.B)},
+          {"t_C_ms", ms_or_null(e.C)},
+          {"t_D_ms", ms_or_null(e.D)},
+          {"t_E_ms", ms_or_null(e.E)},
+          {"stages_seen", stages_seen(e)},
+          {"rotation_D_to_E_deg", rotation_D_to_E_deg(e)}};
+}
+
+}  // namespace
+
+nlohmann::json critical_record(const CriticalResult& c) {
+  nlohmann::json j = event_fields(c.at_critical);
+  j["critical_offset_um"] = c.offset_m * 1e6;
+  j["bracket_um"] = {c.bracket_lo_m * 1e6, c.bracket_hi_m * 1e6};
+  j["critical_angle_deg"] = c.angle_deg;
+  j["capture_probability"] = c.capture_probability;
+  j["critical_induction_time_ms"] =
+      c.induction_time_s ? nlohmann::json(*c.induction_time_s * 1e3) : nlohmann::json(nullptr);
+  j["verrelli_induction_time_ms"] = c.verrelli_time_s * 1e3;
+  j["trajectories"] = c.trajectories;
+  j["steps"] = c.steps;
+  return j;
+}
+
+nlohmann::json collision_record(const OffsetForAngle& f, const TrajectoryResult& r) {
+  nlohmann::json j = event_fields(r);
+  auto [vmax, vmax_angle] = max_speed_after_C(r);
+  j["x0_um"] = f.x0_m * 1e6;
+  j["collision_angle_deg"] = r.collision_angle_deg() ? nlohmann::json(*r.collision_angle_deg())
+                                                     : nlohmann::json(nullptr);
+  j["captured"] = r.captured;
+  j["end_reason"] = r.end_reason;
+  j["induction_time_ms"] =
+      r.induction_time_s() ? nlohmann::json(*r.induction_time_s() * 1e3) : nlohmann::json(nullptr);
+  j["max_speed_after_C_mm_s"] = vmax;
+  j["max_speed_polar_angle_deg"] = vmax_angle;
+  j["speed_extrema_D_to_E_mm_s"] = speed_extrema_D_to_E(r);
+  j["stage_durations_ms"] = stage_durations_ms(r.events);
+  j["trajectories"] = f.trajectories + 1;
+  j["steps"] = r.steps;
+  return j;
+}
+
+nlohmann::json round_trip(const nlohmann::json& record) {
+  return nlohmann::json::parse(record.dump());
+}
+
+}  // namespace bubbledem::study
