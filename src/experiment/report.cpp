@@ -161,7 +161,23 @@ std::string probability_section(const Lookup& L) {
   return "## Capture probability P_cap = P_c = (R_c/R_b)² (%)\n\n" + t.text + "\n";
 }
 
-std::string induction_section(const Lookup& L) {
+// How long D-E lasts in our runs, and how fast the particle still is at E.
+std::string film_to_tpcl_note(const std::vector<nlohmann::json>& records) {
+  std::vector<double> de, vE;
+  for (const auto& r : records)
+    if (r["t_D_ms"].is_number() && r["t_E_ms"].is_number())
+      de.push_back(r["t_E_ms"].get<double>() - r["t_D_ms"].get<double>()),
+          vE.push_back(r["speed_at_E_mm_s"].get<double>());
+  if (de.empty()) return "";
+  Stat a = stat_of(de), b = stat_of(vE);
+  return fmt::format("In our critical trajectories E follows D after {:.2f} ± {:.2f} ms, with "
+                     "the particle still sliding at {:.2f} ± {:.2f} mm/s: τ_c is almost all film "
+                     "drainage (C–D). The paper's speeds at E (4.5–4.7 mm/s, Figure 7) suggest "
+                     "its E marks a slowing particle, a later event than ours.\n\n",
+                     a.mean, a.std, b.mean, b.std);
+}
+
+std::string induction_section(const Lookup& L, const std::vector<nlohmann::json>& records) {
   Table t;
   t.row("τ_c of the sphere at 55.4° (ms)", paper::kTauSphere_55, L.get("sphere", 55.4, kTau), 1);
   t.row("τ_c of irregular-a at 55.4° (ms)", paper::kTauA_55, L.get("irregular-a", 55.4, kTau), 1);
@@ -170,7 +186,7 @@ std::string induction_section(const Lookup& L) {
   return "## Critical induction time τ_c = t_E − t_C (ms)\n\n" + t.text +
          "\nτ_c depends on our definition of E (MODEL.md section 5: α > 0 and |dα/dt| < 1 rad/s "
          "for 1 ms), which the paper does not give (section 9, item 7). Verrelli's correlation "
-         "is in the results table above.\n\n";
+         "is in the results table above.\n\n" + film_to_tpcl_note(records);
 }
 
 const nlohmann::json* collision_record_for(const Study& s, const std::vector<nlohmann::json>& runs,
@@ -312,6 +328,24 @@ std::string trend_line(const Lookup& L, double th, const Get& f) {
   return fmt::format("{:+.2f}", spearman(sph, val));
 }
 
+// The mean irregular-minus-sphere difference beside the typical posture spread.
+std::string spread_note(const Lookup& L, const Get& f) {
+  std::vector<double> diffs, spreads;
+  for (double th : paper::kTheta_deg) {
+    Opt d = minus(L.irregular_mean(th, f), L.get("sphere", th, f));
+    if (d) diffs.push_back(*d);
+  }
+  for (const auto& g : L.groups)
+    if (g.labels[0] != "sphere")
+      spreads.push_back(f(g) == g.angle_deg.mean ? g.angle_deg.std
+                        : f(g) == g.capture_percent.mean ? g.capture_percent.std
+                                                         : g.induction_ms.std);
+  if (diffs.empty() || spreads.empty()) return "";
+  return fmt::format(" Mean(a–f) − sphere, averaged over the angles: {:+.2f}; the typical "
+                     "standard deviation over postures: {:.2f}.",
+                     stat_of(diffs).mean, stat_of(spreads).mean);
+}
+
 std::string finding(const Lookup& L, const std::string& title, const Get& f, bool larger,
                     const char* unit) {
   std::string text = "- **" + title + "**\n";
@@ -331,11 +365,12 @@ std::string finding(const Lookup& L, const std::string& title, const Get& f, boo
   }
   text += fmt::format("  - Spearman correlation with sphericity (the paper implies {}): {}\n",
                       larger ? "negative" : "positive", trend.empty() ? "n/a" : trend);
-  text += fmt::format("  - Verdict: {}.\n",
+  text += fmt::format("  - Verdict: {}.{}\n",
                       total == 0 ? "not testable in this study"
                       : supported == total ? "supported at every angle"
                       : supported > 0      ? fmt::format("supported at {} of {} angles", supported, total)
-                                           : "not supported");
+                                           : "not supported at any angle",
+                      spread_note(L, f));
   return text;
 }
 
@@ -401,7 +436,7 @@ std::string study_report(const Study& s, const std::vector<Case>& cases,
   std::vector<Group> compared = paper_groups(s, groups);
   Lookup L{s, compared};
   return header(s, cases, case_records) + results_table(s, groups) + velocity_section(case_records) +
-         angle_section(L) + probability_section(L) + induction_section(L) +
+         angle_section(L) + probability_section(L) + induction_section(L, case_records) +
          figure7_section(s, cases, case_records, collision_records) + findings_section(L) + differences_note();
 }
 
