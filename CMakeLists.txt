@@ -24,7 +24,8 @@ file(GLOB_RECURSE BUBBLEDEM_SOURCES CONFIGURE_DEPENDS
   src/model/*.cpp src/geometry/*.cpp src/physics/*.cpp src/experiment/*.cpp src/io/*.cpp)
 add_library(bubbledem_core ${BUBBLEDEM_SOURCES})
 target_include_directories(bubbledem_core PUBLIC include PRIVATE src)
-target_compile_options(bubbledem_core PRIVATE -Wall -Wextra -Wpedantic)
+# -Wno-restrict: GCC 12 false positive in std::string concatenation (GCC bug 105329).
+target_compile_options(bubbledem_core PRIVATE -Wall -Wextra -Wpedantic -Wno-restrict)
 target_link_libraries(bubbledem_core PUBLIC PkgConfig::BULLET Eigen3::Eigen spdlog::spdlog
   nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus PRIVATE assimp::assimp)
 target_compile_definitions(bubbledem_core PUBLIC

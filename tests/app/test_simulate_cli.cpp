@@ -7,6 +7,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sys/wait.h>
+#include <unistd.h>
 
 using Catch::Matchers::Contains;
 namespace fs = std::filesystem;
@@ -28,7 +29,9 @@ Run run_cli(const std::string& args) {
 }
 
 fs::path fresh_dir(const std::string& name) {
-  fs::path d = fs::temp_directory_path() / ("bubbledem_cli_" + name);
+  // Per process: ctest runs test cases in parallel processes.
+  fs::path d = fs::temp_directory_path() /
+               ("bubbledem_cli_" + name + "_" + std::to_string(::getpid()));
   fs::remove_all(d);
   return d;
 }

@@ -1,4 +1,5 @@
 #pragma once
+#include <unistd.h>
 // Shared by the render tests: running the bubbledem binary, and one captured polyhedron run
 // (irregular-e released 200 um off axis: D, then it turns as an edge attaches) made once.
 #include <sys/wait.h>
@@ -28,7 +29,9 @@ inline Cli run_cli(const std::string& args) {
 }
 
 inline fs::path fresh_dir(const std::string& name) {
-  fs::path d = fs::temp_directory_path() / ("bubbledem_render_" + name);
+  // Per process: ctest runs test cases in parallel processes, each with its own fixtures.
+  fs::path d = fs::temp_directory_path() /
+               ("bubbledem_render_" + name + "_" + std::to_string(::getpid()));
   fs::remove_all(d);
   return d;
 }

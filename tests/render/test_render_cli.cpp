@@ -65,10 +65,10 @@ TEST_CASE("render writes numbered frames, identical bytes for identical input", 
   CHECK_FALSE(fs::exists(a / "frame_0004.png"));
   // Nothing left behind by the staging directory.
   for (const auto& e : fs::directory_iterator(a.parent_path()))
-    CHECK(e.path().filename().string().find(".bubbledem_render_frames_a.tmp") == std::string::npos);
+    CHECK(e.path().filename().string().find(".bubbledem_render_frames_a") == std::string::npos);
 }
 
-TEST_CASE("--figure8 on a captured polyhedron run gives eight labelled panels", "[render][cli]") {
+TEST_CASE("figure8 option: a captured polyhedron run gives eight labelled panels", "[render][cli]") {
   const fs::path out = fresh_dir("figure8");
   const int w = 160, h = 120, gap = 6;
   const Cli r = run_cli("render " + captured_run().string() + " --figure8 --width " +
