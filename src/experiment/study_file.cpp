@@ -141,7 +141,8 @@ std::optional<Axis> extra_axis(const AxisDefinition& def, const toml::table& st,
     try {
       apply_setting(p, def.config_key + "=" + literal(n));
     } catch (const InputError& e) {
-      bad(where(file, n), "study." + def.name, e.what());
+      std::string msg = e.what(), prefix = "--set " + def.config_key + ": ";
+      bad(where(file, n), "study." + def.name, msg.rfind(prefix, 0) == 0 ? msg.substr(prefix.size()) : msg);
     }
     ax.values.push_back(literal(n));
     ax.labels.push_back(n.is_string() ? *n.value<std::string>() : literal(n));
