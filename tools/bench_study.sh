@@ -18,12 +18,12 @@ for jobs in 1 2; do
   start=$(date +%s.%N)
   line=$("$bin" study "$study" --out "$out" --jobs "$jobs" 2>/dev/null | head -1)
   end=$(date +%s.%N)
-  wall[$jobs]=$(echo "$end - $start" | bc -l)
+  wall[$jobs]=$(awk "BEGIN{print $end - $start}")
   traj=$(echo "$line" | sed -E 's/.* ([0-9]+) trajectories.*/\1/')
   steps=$(echo "$line" | sed -E 's/.* ([0-9]+) steps.*/\1/')
   printf "jobs %d: wall %7.2f s, %s trajectories, %s steps\n" "$jobs" "${wall[$jobs]}" "$traj" "$steps"
 done
-printf "speed-up with 2 jobs: %.2fx\n" "$(echo "${wall[1]} / ${wall[2]}" | bc -l)"
+printf "speed-up with 2 jobs: %.2fx\n" "$(awk "BEGIN{print ${wall[1]} / ${wall[2]}}")"
 for f in study.csv summary.csv report.md study.json; do
   cmp -s "$work/jobs1/$f" "$work/jobs2/$f" || { echo "bench_study: $f differs between 1 and 2 jobs" >&2; exit 1; }
 done

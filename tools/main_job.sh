@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
-# The main job: sets up and builds, then runs the default experiment. Until the paper's
-# study lands this is one sphere and one polyhedron trajectory.
+# The main job: sets up and builds, runs the paper's study (experiments/paper.toml: sphere and
+# irregular-a..f x 3 contact angles x 12 postures, on all cores; rerunning resumes), and plots
+# its Figures 11, 13 and 14.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 tools/build.sh
-build/bubbledem simulate --shape sphere --x0-um 300 --out out/sphere
-build/bubbledem simulate --shape irregular-e --x0-um 300 --out out/irregular-e
-echo "results: out/sphere/summary.json, out/irregular-e/summary.json"
+build/bubbledem study experiments/paper.toml --out out/paper
+/usr/bin/python3 tools/plot.py study out/paper
+echo "report: out/paper/report.md (figures in out/paper/plots/)"

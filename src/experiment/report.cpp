@@ -423,8 +423,23 @@ std::string differences_note() {
          "stay attached (MODEL.md section 4): the capillary force, which carries θ after "
          "rupture, cannot undo a capture. A strong θ dependence of R_c is therefore not "
          "expected here.\n"
+         "- In the paper's film model (`film.model = \"paper\"`) every shape feels the "
+         "sphere's lubrication and surface forces with R* at its closest point, so a vertex and "
+         "a face at the same gap drain alike: shape enters only through where the closest point "
+         "is and how the particle turns. The large shape effect the paper reports cannot come "
+         "from the model it prints; `film.model = \"surface\"` resolves edges and faces "
+         "(docs/surface_model.md).\n"
          "- R_c is found to the configured tolerance (`critical.tolerance_um`); φ_c to about "
-         "0.13°/µm times that.\n";
+         "0.13°/µm times that.\n\n";
+}
+
+std::string figures_section() {
+  return "## Figures\n\n"
+         "Made from this directory by `/usr/bin/python3 tools/plot.py study DIR` "
+         "(`tools/main_job.sh` runs it); the paper's values are the open markers.\n\n"
+         "![Figure 11: critical collision angle](plots/figure11_critical_angle.png)\n\n"
+         "![Figure 13: capture probability](plots/figure13_capture_probability.png)\n\n"
+         "![Figure 14: critical induction time](plots/figure14_induction_time.png)\n";
 }
 
 }  // namespace
@@ -437,7 +452,8 @@ std::string study_report(const Study& s, const std::vector<Case>& cases,
   Lookup L{s, compared};
   return header(s, cases, case_records) + results_table(s, groups) + velocity_section(case_records) +
          angle_section(L) + probability_section(L) + induction_section(L, case_records) +
-         figure7_section(s, cases, case_records, collision_records) + findings_section(L) + differences_note();
+         figure7_section(s, cases, case_records, collision_records) + findings_section(L) + differences_note() +
+         figures_section();
 }
 
 }  // namespace bubbledem::study
