@@ -1,6 +1,8 @@
 // The `simulate` and `config` commands as a user runs them: outputs, and every bad input
 // rejected with a clear message, a non-zero exit and nothing written.
 #include <catch2/catch.hpp>
+
+#include "cli_runner.hpp"
 #include <array>
 #include <cstdio>
 #include <filesystem>
@@ -13,28 +15,10 @@ using Catch::Matchers::Contains;
 namespace fs = std::filesystem;
 
 namespace {
-struct Run {
-  int code;
-  std::string output;
-};
+using cli_test::Run;
+using cli_test::run_cli;
 
-Run run_cli(const std::string& args) {
-  std::string cmd = std::string(BUBBLEDEM_BINARY) + " " + args + " 2>&1";
-  Run r{0, ""};
-  FILE* pipe = popen(cmd.c_str(), "r");
-  std::array<char, 4096> buf;
-  while (size_t n = fread(buf.data(), 1, buf.size(), pipe)) r.output.append(buf.data(), n);
-  r.code = WEXITSTATUS(pclose(pipe));
-  return r;
-}
-
-fs::path fresh_dir(const std::string& name) {
-  // Per process: ctest runs test cases in parallel processes.
-  fs::path d = fs::temp_directory_path() /
-               ("bubbledem_cli_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(d);
-  return d;
-}
+fs::path fresh_dir(const std::string& name) { return cli_test::fresh_dir("bubbledem_cli_", name); }
 
 void expect_rejected(const std::string& args, const std::string& message) {
   fs::path out = fresh_dir("rejected");

@@ -2,6 +2,8 @@
 // --jobs, resume after SIGKILL, a journal of another study refused, bad study files rejected
 // with nothing written. Coarse tolerances keep every run to a second or two.
 #include <catch2/catch.hpp>
+
+#include "cli_runner.hpp"
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -20,26 +22,10 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct Run {
-  int code;
-  std::string output;
-};
+using cli_test::Run;
+using cli_test::run_cli;
 
-Run run_cli(const std::string& args) {
-  std::string cmd = std::string(BUBBLEDEM_BINARY) + " " + args + " 2>&1";
-  Run r{0, ""};
-  FILE* pipe = popen(cmd.c_str(), "r");
-  std::array<char, 4096> buf;
-  while (size_t n = fread(buf.data(), 1, buf.size(), pipe)) r.output.append(buf.data(), n);
-  r.code = WEXITSTATUS(pclose(pipe));
-  return r;
-}
-
-fs::path fresh_dir(const std::string& name) {
-  fs::path d = fs::temp_directory_path() / ("bubbledem_study_" + name);
-  fs::remove_all(d);
-  return d;
-}
+fs::path fresh_dir(const std::string& name) { return cli_test::fresh_dir("bubbledem_study_", name); }
 
 std::string read(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);

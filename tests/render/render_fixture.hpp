@@ -1,8 +1,7 @@
 #pragma once
-#include <unistd.h>
 // Shared by the render tests: running the bubbledem binary, and one captured polyhedron run
 // (irregular-e released 200 um off axis: D, then it turns as an edge attaches) made once.
-#include <sys/wait.h>
+#include "cli_runner.hpp"
 
 #include <array>
 #include <cstdio>
@@ -13,27 +12,11 @@ namespace render_test {
 
 namespace fs = std::filesystem;
 
-struct Cli {
-  int code;
-  std::string output;
-};
-
-inline Cli run_cli(const std::string& args) {
-  const std::string cmd = std::string(BUBBLEDEM_BINARY) + " " + args + " 2>&1";
-  Cli r{0, ""};
-  FILE* pipe = popen(cmd.c_str(), "r");
-  std::array<char, 4096> buf;
-  while (size_t n = fread(buf.data(), 1, buf.size(), pipe)) r.output.append(buf.data(), n);
-  r.code = WEXITSTATUS(pclose(pipe));
-  return r;
-}
+using Cli = cli_test::Run;
+using cli_test::run_cli;
 
 inline fs::path fresh_dir(const std::string& name) {
-  // Per process: ctest runs test cases in parallel processes, each with its own fixtures.
-  fs::path d = fs::temp_directory_path() /
-               ("bubbledem_render_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(d);
-  return d;
+  return cli_test::fresh_dir("bubbledem_render_", name);
 }
 
 // Made on first use; --vtk too, for the ParaView tests.
