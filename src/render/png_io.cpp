@@ -1,11 +1,10 @@
 // PNG files through libpng's simplified API (png_image), which handles every PNG flavour.
 #include <png.h>
-#include <unistd.h>
 
 #include <cstdio>
-#include <filesystem>
 
 #include "bubbledem/error.hpp"
+#include "bubbledem/io/files.hpp"
 #include "bubbledem/render/image.hpp"
 
 namespace bubbledem::render {
@@ -16,17 +15,17 @@ void write_png(const Image& img, const std::string& path) {
   png.width = png_uint_32(img.width);
   png.height = png_uint_32(img.height);
   png.format = PNG_FORMAT_RGB;
-  const std::string tmp = path + ".tmp." + std::to_string(::getpid());
-  if (!png_image_write_to_file(&png, tmp.c_str(), 0, img.rgb.data(), 0, nullptr)) {
-    std::remove(tmp.c_str());
-    throw InputError(path + ": cannot write PNG: " + png.message);
+  // Encode in memory, then write through the project's atomic writer.
+  png_alloc_size_t size = 0;
+  std::string bytes;
+  if (png_image_write_to_memory(&png, nullptr, &size, 0, img.rgb.data(), 0, nullptr)) {
+    bytes.resize(size);
+    if (!png_image_write_to_memory(&png, bytes.data(), &size, 0, img.rgb.data(), 0, nullptr))
+      size = 0;
   }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    std::remove(tmp.c_str());
-    throw InputError(path + ": cannot rename into place: " + ec.message());
-  }
+  if (size == 0) throw InputError(path + ": cannot encode PNG: " + png.message);
+  bytes.resize(size);
+  io::write_file_atomic(path, bytes);
 }
 
 Image read_png(const std::string& path) {
