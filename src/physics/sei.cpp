@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <vector>
 
+#include "bubbledem/physics/flat_face_rule.hpp"
 #include "bubbledem/physics/forces.hpp"
 #include "bubbledem/physics/plate_laws.hpp"
 
@@ -126,7 +128,41 @@ class Integrator {
                                  at(ts[i + 1], fs[j + 1])}, 0);
   }
 
+  // A face triangle (body frame) whose smallest gap, at its point closest to the bubble
+  // centre, is h_low: one leaf if its gap varies within the tolerance (the largest is at a
+  // corner), else the exact rule about the perpendicular's foot.
+  template <class Patch>
+  void face(const Patch& patch, const FlatTriangle& t, double h_low) {
+    Point a = eval(t.a, patch.at(t.a)), b = eval(t.b, patch.at(t.b)), c = eval(t.c, patch.at(t.c));
+    double h_lo = std::max(h_low, laws_.cutoff_m), h_hi = std::max({a.h, b.h, c.h, laws_.cutoff_m});
+    if (h_hi - h_lo <= tolerance(h_lo)) {
+      Vector3d qg = patch.centroid(t.a, t.b, t.c);
+      leaf(patch.area(t.a, t.b, t.c), a, b, c, eval(qg, patch.at(qg)));
+      return;
+    }
+    ++out_.leaves;
+    nodes_.clear();
+    flat_triangle_nodes(t, o_body_, R_b_, h_low, h_range_, breaks(), nodes_);
+    out_.evaluations += static_cast<long>(nodes_.size());
+    for (const GapNode& nd : nodes_) {
+      double hs = std::max(nd.h_m, laws_.cutoff_m);
+      if (hs < h_cube_) {
+        double k3 = 1 / (hs * hs * hs);
+        face_s3_ += k3 * nd.vector_m2;
+        l3_ += k3 * nd.scalar_m2;
+      }
+      if (hs < h_edl_) {
+        auto [cross, squares] = edl_.pressure_terms_Pa(hs);
+        face_sEc_ += cross * nd.vector_m2;
+        face_sEs_ += squares * nd.vector_m2;
+      }
+    }
+  }
+
   SeiResult finish() {
+    s3_ += R_ * face_s3_;  // the faces' sums are in the body frame
+    sEc_ += R_ * face_sEc_;
+    sEs_ += R_ * face_sEs_;
     // van der Waals and hydrophobic pressures are -A/(6 pi h^3) and -K/(6 pi h^3).
     if (laws_.van_der_waals) out_.force[0] = (-laws_.A_J / (6 * kPi)) * s3_;
     out_.double_layer_terms = {sEc_, sEs_};
@@ -146,6 +182,13 @@ class Integrator {
   // layer's ~ 1/h^2 pressure inside the Debye length (less beyond it), so a relative error
   // growing as h/h0, resp. sqrt(h/h0), keeps the sum bounded: the tolerance grows as the
   // square root of that, (h/h0)^(1/2) without the double layer, (h/h0)^(1/4) with it.
+  // Where the kernels kink or end: the cut-off and their ranges.
+  std::vector<double> breaks() const {
+    std::vector<double> b = {laws_.cutoff_m, h_cube_};
+    if (h_edl_ > 0) b.push_back(h_edl_);
+    return b;
+  }
+
   double tolerance(double h_lo) const {
     double h = std::max(h_lo, laws_.cutoff_m), ratio = std::max(h / h0_, 1.0);
     return s_.refine_fraction * h * (h < h_edl_ ? std::sqrt(std::sqrt(ratio)) : std::sqrt(ratio));
@@ -235,7 +278,9 @@ class Integrator {
   SeiSettings s_;
   plate::DoubleLayer edl_;
   Vector3d s3_ = Vector3d::Zero(), sEc_ = Vector3d::Zero(), sEs_ = Vector3d::Zero();
+  Vector3d face_s3_ = Vector3d::Zero(), face_sEc_ = Vector3d::Zero(), face_sEs_ = Vector3d::Zero();
   double l3_ = 0;
+  std::vector<GapNode> nodes_;
   SeiResult out_;
 };
 
@@ -308,7 +353,8 @@ struct VertexPatch {
   }
 };
 
-void integrate_faces(Integrator& in, const SurfaceGeometry& g, double R_b) {
+void integrate_faces(Integrator& in, const SurfaceGeometry& g, double R_b,
+                     SeiSettings::FaceRule rule) {
   const Vector3d& o = in.bubble_centre_body();
   for (const auto& f : g.faces) {
     double side = f.n.dot(f.a - o);  // distance of the bubble centre from the face plane
@@ -316,11 +362,49 @@ void integrate_faces(Integrator& in, const SurfaceGeometry& g, double R_b) {
     // Every point is at least the plane's distance, and the centroid's less the radius, away.
     double far = std::max(-side, (f.centroid - o).norm() - f.radius);
     if (far - R_b > in.h_range()) continue;
-    in.triangle(FacePatch{f.n}, f.a, f.b, f.c, closest_on_triangle(o, f.a, f.b, f.c));
+    Vector3d low = closest_on_triangle(o, f.a, f.b, f.c);
+    if (rule == SeiSettings::FaceRule::subdivide)
+      in.triangle(FacePatch{f.n}, f.a, f.b, f.c, low);
+    else
+      in.face(FacePatch{f.n}, {f.a, f.b, f.c, f.n}, (low - o).norm() - R_b);
   }
 }
 
-// Each edge cylinder is cut into pieces about 8 times as long as its arc r_e Phi is wide
+// The part of an edge cylinder within the force range, |p - o| <= R_b + h_range =: R_r. With
+// s the axial distance from the foot of o on the axis, q the axis's distance from o and psi
+// the angle between the normal and the direction from the axis towards o,
+// |p - o|^2 = s^2 + q^2 + r_e^2 - 2 r_e q cos psi, so only |s| <= sqrt(R_r^2 - (q - r_e)^2)
+// and cos psi >= (q^2 + r_e^2 - R_r^2) / (2 r_e q) can be in range.
+struct EdgeWindow {
+  double t0 = 0, t1 = 0, f0 = 0, f1 = 0;  // parameter ranges (along, around)
+  double f_dir = 0;                       // the around-parameter of the direction towards o
+  bool empty = true;
+};
+
+EdgeWindow edge_window(const Vector3d& o, const Vector3d& a, const Vector3d& ev, const Vector3d& n1,
+                       const Vector3d& b, double phi, double r_e, double reach) {
+  EdgeWindow w;
+  double L2 = ev.squaredNorm(), t_foot = (o - a).dot(ev) / L2;
+  Vector3d to_o = o - (a + t_foot * ev);  // perpendicular to the axis
+  double q = to_o.norm();
+  double s2 = reach * reach - (q - r_e) * (q - r_e);
+  if (s2 <= 0) return w;
+  double dt = std::sqrt(s2 / L2);
+  w.t0 = std::max(0.0, t_foot - dt), w.t1 = std::min(1.0, t_foot + dt);
+  w.f_dir = std::atan2(to_o.dot(b), to_o.dot(n1));
+  double c = (q * q + r_e * r_e - reach * reach) / (2 * r_e * q);
+  if (c > 1 || w.t1 <= w.t0) return w;
+  double psi = c <= -1 ? forces::kPi : std::acos(c);
+  w.f0 = phi, w.f1 = 0;  // the hull of [f_dir - psi, f_dir + psi] (mod 2 pi) within [0, phi]
+  for (double shift : {-2 * forces::kPi, 0.0, 2 * forces::kPi}) {
+    double lo = std::max(0.0, w.f_dir + shift - psi), hi = std::min(phi, w.f_dir + shift + psi);
+    if (hi > lo) w.f0 = std::min(w.f0, lo), w.f1 = std::max(w.f1, hi);
+  }
+  w.empty = w.f1 <= w.f0;
+  return w;
+}
+
+// Each edge's window is cut into pieces about 8 times as long as its arc r_e Phi is wide
 // (Phi taken as at least 1 rad), so that pieces far out of range are skipped whole; the
 // rectangles' directional splitting does the rest.
 void integrate_edges(Integrator& in, const SurfaceGeometry& g, double R_b) {
@@ -329,20 +413,21 @@ void integrate_edges(Integrator& in, const SurfaceGeometry& g, double R_b) {
   for (const auto& e : g.edges) {
     Vector3d ev = e.b - e.a;
     double L = ev.norm();
-    double t = std::clamp((o - e.a).dot(ev) / (L * L), 0.0, 1.0);
-    if ((e.a + t * ev - o).norm() - r_e - R_b > in.h_range()) continue;
     Vector3d b = (e.n2 - e.n1.dot(e.n2) * e.n1).normalized();
     double phi = std::atan2(e.n2.dot(b), e.n2.dot(e.n1));
+    EdgeWindow w = edge_window(o, e.a, ev, e.n1, b, phi, r_e, R_b + in.h_range());
+    if (w.empty) continue;
     EdgePatch patch{e.a, ev, e.n1, b, r_e, L * r_e};
     // The smallest gap: at the axis point nearest the bubble centre, facing it.
-    Vector3d to_o = o - (e.a + t * ev);
-    double f_low = std::clamp(std::atan2(to_o.dot(b), to_o.dot(e.n1)), 0.0, phi);
-    int pieces = std::clamp(static_cast<int>(std::ceil(L / (8 * r_e * std::max(phi, 1.0)))), 1, 4096);
+    double t = std::clamp((o - e.a).dot(ev) / (L * L), 0.0, 1.0);
+    double f_low = std::clamp(w.f_dir, 0.0, phi);
+    double span = (w.t1 - w.t0) * L;
+    int pieces = std::clamp(static_cast<int>(std::ceil(span / (8 * r_e * std::max(phi, 1.0)))), 1, 4096);
     for (int k = 0; k < pieces; ++k) {
-      double t0 = double(k) / pieces, t1 = double(k + 1) / pieces;
+      double t0 = w.t0 + (w.t1 - w.t0) * k / pieces, t1 = w.t0 + (w.t1 - w.t0) * (k + 1) / pieces;
       Vector3d mid = e.a + 0.5 * (t0 + t1) * ev;
       if ((mid - o).norm() - 0.5 * (t1 - t0) * L - r_e - R_b > in.h_range()) continue;
-      in.rectangle(patch, t0, t1, 0, phi, t, f_low);
+      in.rectangle(patch, t0, t1, w.f0, w.f1, t, f_low);
     }
   }
 }
@@ -387,7 +472,7 @@ SeiResult integrate_surface(const SurfaceGeometry& g, const SeiLaws& laws,
                             double bubble_radius_m, const SeiSettings& settings) {
   double h_min_m = rounded_hull_gap(g, rotation, x, bubble_radius_m);
   Integrator in(laws, rotation, x, bubble_radius_m, h_min_m, settings);
-  integrate_faces(in, g, bubble_radius_m);
+  integrate_faces(in, g, bubble_radius_m, settings.faces);
   if (g.edge_radius_m > 0) {
     integrate_edges(in, g, bubble_radius_m);
     integrate_vertices(in, g, bubble_radius_m);

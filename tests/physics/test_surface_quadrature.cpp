@@ -1,5 +1,6 @@
 // The SEI quadrature's own accuracy: the default settings against a ten times finer
-// refinement (refine_fraction 0.05), forces within 2.5 % of the surface forces' size and
+// refinement (refine_fraction 0.05, faces subdivided like the other patches rather than by
+// the flat-face rule), forces within 2.5 % of the surface forces' size and
 // the lubrication radius within 3 %, on the cube with an edge, a vertex and a face towards the bubble and on an
 // irregular fragment in a few orientations, at gaps through the film stage.
 #include <catch2/catch.hpp>
@@ -53,6 +54,7 @@ TEST_CASE("SEI quadrature: default refinement within 2.5 % of a ten times finer 
   SeiSettings fine;
   fine.refine_fraction = 0.05;
   fine.max_depth = 30;
+  fine.faces = SeiSettings::FaceRule::subdivide;  // an independent check of the flat-face rule
   for (const auto& c : cases) {
     Shape s = resolve_shape(c.shape, 100e-6);
     SurfaceGeometry g = make_surface_geometry(s, r_e);

@@ -1,0 +1,48 @@
+#pragma once
+// A quadrature rule for integrals over a flat triangle facing a sphere (docs/surface_model.md,
+// section 3): the exact reduction of surface element integration over a face to one
+// integral over the gap.
+//
+// Over a plane at distance D from the sphere centre o, a point at distance rho from the foot
+// F of the perpendicular from o is at r = sqrt(D^2 + rho^2) from o and at gap h = r - R_b;
+// its facing weight is w = D / r and its direction from o is m = (D nu + rho e_rho) / r,
+// nu = (F - o) / D. Everything depends on rho alone but e_rho, and rho drho = r dh, so
+// in polar coordinates about F
+//   integral of k(h) w dA   = integral dh  D k(h) Theta(rho)
+//   integral of k(h) w m dA = integral dh (D / r) k(h) (D Theta(rho) nu + rho V(rho)),
+// where Theta(rho) is the angle of the circle of radius rho about F inside the triangle and
+// V(rho) the integral of e_rho over it: both in closed form, from the triangle's three
+// signed fans (F, P, Q) (each the wedge of angles [lo, hi] about F cut by the line PQ at
+// distance d: the arc |angle from PQ's normal| >= arccos(d / rho)).
+//
+// The gap integral runs from the triangle's smallest gap to its largest (or the kernel's
+// range), in panels that end at every kink of Theta (the gaps of the fans' lines and of the
+// corners), at the caller's breaks (cut-off, ranges) and at doublings of the gap (the
+// kernels go as powers of h); each panel has Gauss-Legendre points in the variable t with
+// h = h_a + (h_b - h_a)(1 - cos pi t) / 2, which absorbs Theta's square-root kinks at the
+// ends.
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <vector>
+
+namespace bubbledem {
+
+struct GapNode {
+  double h_m = 0;                                // the gap at the node
+  double scalar_m2 = 0;                          // weight of k(h) in the integral of k w dA
+  Eigen::Vector3d vector_m2 = Eigen::Vector3d::Zero();  // ... of k(h) in that of k w m dA
+};
+
+struct FlatTriangle {
+  Eigen::Vector3d a, b, c, n;  // corners and the outward unit normal (the frame of o)
+};
+
+// Appends the rule's nodes for the triangle facing the sphere (centre o, radius R_b) for
+// gaps from h_min, the triangle's smallest (that of its point closest to o), up to h_max;
+// `breaks` are gaps where the caller's kernels kink or end. The triangle must face the
+// sphere (n.(a - o) < 0).
+void flat_triangle_nodes(const FlatTriangle& t, const Eigen::Vector3d& o, double R_b,
+                         double h_min, double h_max, const std::vector<double>& breaks,
+                         std::vector<GapNode>& out);
+
+}  // namespace bubbledem

@@ -1,0 +1,118 @@
+// The flat-face rule (flat_face_rule.hpp) against closed forms and a brute-force sum: a
+// disc's projected area and its 1/h^3 integral, a tilted triangle's solid angle (Van
+// Oosterom and Strackee), and the 1/h^3 force vector of triangles with the foot of the
+// perpendicular inside and outside them.
+#include <catch2/catch.hpp>
+#include <Eigen/Geometry>
+#include <cmath>
+#include <functional>
+
+#include "bubbledem/physics/flat_face_rule.hpp"
+
+using namespace bubbledem;
+using Eigen::Vector3d;
+
+namespace {
+constexpr double kPi = 3.14159265358979323846, R_b = 500e-6;
+
+struct Sums {
+  double scalar = 0;
+  Vector3d vector = Vector3d::Zero();
+};
+
+Sums rule(const FlatTriangle& t, double h_min, double h_max, const std::function<double(double)>& k) {
+  std::vector<GapNode> nodes;
+  flat_triangle_nodes(t, Vector3d::Zero(), R_b, h_min, h_max, {}, nodes);
+  Sums s;
+  for (const auto& n : nodes) {
+    s.scalar += k(n.h_m) * n.scalar_m2;
+    s.vector += k(n.h_m) * n.vector_m2;
+  }
+  return s;
+}
+
+// The triangle cut into N^2 similar ones, each summed at its centroid: w = -n.m, m = p/|p|.
+Sums brute(const FlatTriangle& t, int N, const std::function<double(double)>& k) {
+  Sums s;
+  Vector3d u = (t.b - t.a) / N, v = (t.c - t.a) / N;
+  double area = 0.5 * u.cross(v).norm();
+  auto add = [&](const Vector3d& p) {
+    double r = p.norm(), w = -t.n.dot(p / r), kk = k(r - R_b);
+    s.scalar += kk * w * area;
+    s.vector += kk * w * area * (p / r);
+  };
+  for (int i = 0; i < N; ++i)
+    for (int j = 0; i + j < N; ++j) {
+      Vector3d p = t.a + i * u + j * v;
+      add(p + (u + v) / 3);
+      if (i + j < N - 1) add(p + 2 * (u + v) / 3);
+    }
+  return s;
+}
+
+// A triangle in the plane z = R_b + h_f (outward normal -z, facing the bubble below),
+// turned by `tilt` rad about the y axis through `pivot`.
+FlatTriangle triangle(double h_f, const Vector3d& c0, const Vector3d& c1, const Vector3d& c2,
+                      double tilt = 0, const Vector3d& pivot = Vector3d::Zero()) {
+  Eigen::Matrix3d R = Eigen::AngleAxisd(tilt, Vector3d::UnitY()).toRotationMatrix();
+  Vector3d lift(0, 0, R_b + h_f);
+  auto place = [&](const Vector3d& c) { return Vector3d(pivot + R * (c - pivot) + lift); };
+  return {place(c0), place(c1), place(c2), R * Vector3d(0, 0, -1)};
+}
+
+double inverse_cube(double h) { return 1 / (h * h * h); }
+}  // namespace
+
+TEST_CASE("flat-face rule: a disc cut from a large face by the range, in closed form", "[surface]") {
+  // Foot inside, the range h_max well inside the triangle: the region is the disc
+  // r <= R_b + h_max, where integral of w dA = 2 pi D (h_max - h_f),
+  // integral of w m dA = 2 pi D^2 ln((R_b + h_max) / D) (-n) (-n = +z, towards the foot),
+  // integral of w / h^3 dA = pi D (h_f^-2 - h_max^-2).
+  const double h_f = 5e-9, h_max = 150e-9, D = R_b + h_f;
+  FlatTriangle t = triangle(h_f, {-60e-6, -50e-6, 0}, {70e-6, -40e-6, 0}, {-5e-6, 80e-6, 0});
+  Sums one = rule(t, h_f, h_max, [](double) { return 1.0; });
+  CHECK(one.scalar == Approx(2 * kPi * D * (h_max - h_f)).epsilon(1e-9));
+  CHECK(one.vector.z() == Approx(2 * kPi * D * D * std::log((R_b + h_max) / D)).epsilon(1e-9));
+  CHECK(one.vector.head<2>().norm() < 1e-9 * std::abs(one.vector.z()));
+  Sums cube = rule(t, h_f, h_max, inverse_cube);
+  CHECK(cube.scalar == Approx(kPi * D * (1 / (h_f * h_f) - 1 / (h_max * h_max))).epsilon(1e-5));
+}
+
+TEST_CASE("flat-face rule: a tilted triangle's solid angle (Van Oosterom and Strackee)", "[surface]") {
+  // With k = 1/r^2 = 1/(R_b + h)^2, integral of k w dA = integral of D/r^3 dA: the solid
+  // angle the triangle subtends at the bubble centre. The foot lies outside the triangle.
+  FlatTriangle t = triangle(40e-9, {10e-6, -30e-6, 0}, {90e-6, 5e-6, 0}, {30e-6, 60e-6, 0}, 0.3);
+  Sums s = rule(t, -1, 1, [](double h) { return 1 / ((R_b + h) * (R_b + h)); });
+  Vector3d a = t.a.normalized(), b = t.b.normalized(), c = t.c.normalized();
+  double omega = 2 * std::atan2(std::abs(a.dot(b.cross(c))), 1 + a.dot(b) + b.dot(c) + c.dot(a));
+  CHECK(s.scalar == Approx(omega).epsilon(1e-5));
+}
+
+TEST_CASE("flat-face rule: 1/h^3 force and weight against a brute-force sum", "[surface]") {
+  struct Case {
+    const char* what;
+    FlatTriangle t;
+    double h_min;
+  };
+  // The smallest gap of a tilted triangle, on a fine grid (it lies on its boundary).
+  auto min_gap = [](const FlatTriangle& t, int N) {
+    double h = 1e300;
+    for (int i = 0; i <= N; ++i)
+      for (int j = 0; i + j <= N; ++j)
+        h = std::min(h, (t.a + i * (t.b - t.a) / N + j * (t.c - t.a) / N).norm() - R_b);
+    return h;
+  };
+  FlatTriangle inside = triangle(5e-9, {-20e-6, -15e-6, 0}, {25e-6, -10e-6, 0}, {-3e-6, 30e-6, 0});
+  FlatTriangle outside = triangle(5e-9, {0, -5e-6, 0}, {45e-6, -10e-6, 0}, {20e-6, 30e-6, 0}, -0.02);
+  const Case cases[] = {{"foot inside", inside, 5e-9}, {"foot outside, tilted", outside, min_gap(outside, 3000) - 1e-12}};
+  for (const auto& c : cases) {
+    INFO(c.what << ", smallest gap " << c.h_min);
+    Sums r = rule(c.t, c.h_min, 1, inverse_cube);
+    Sums b = brute(c.t, 1500, inverse_cube);
+    CHECK(r.scalar == Approx(b.scalar).epsilon(2e-3));
+    CHECK((r.vector - b.vector).norm() < 2e-3 * b.vector.norm());
+    // The force's lean off the face normal (its in-plane part) is small but must be right.
+    Vector3d lean_r = r.vector - r.vector.dot(c.t.n) * c.t.n, lean_b = b.vector - b.vector.dot(c.t.n) * c.t.n;
+    CHECK((lean_r - lean_b).norm() < 0.02 * lean_b.norm() + 1e-6 * b.vector.norm());
+  }
+}
