@@ -63,6 +63,19 @@ struct Table {
   }
 };
 
+// With further axes (film.model, ...), which of their values the comparisons use.
+std::string compared_values(const Study& s) {
+  std::string v;
+  for (size_t a = 1; a < s.axes.size(); ++a) {
+    const AxisDefinition& d = s.axes[a].def;
+    if (d.column == "theta_deg" || d.column == "posture") continue;
+    v += fmt::format("{}{} = {}", v.empty() ? "" : ", ", d.config_key, s.axes[a].labels.front());
+  }
+  if (v.empty()) return "";
+  return "The sections that compare with the paper use " + v +
+         " (the first value of each further axis); the results table has every value.\n\n";
+}
+
 std::string header(const Study& s, const std::vector<Case>& cases,
                    const std::vector<nlohmann::json>& records) {
   long traj = 0, steps = 0;
@@ -74,7 +87,7 @@ std::string header(const Study& s, const std::vector<Case>& cases,
       "section 10. Differences are ours − paper. Nothing in the model is tuned to the paper.\n\n"
       "Means and standard deviations (sample, n − 1) are over the postures of each shape; the "
       "sphere has one case per angle.\n\n",
-      s.name, s.file, s.hash, cases.size(), traj, steps);
+      s.name, s.file, s.hash, cases.size(), traj, steps) + compared_values(s);
 }
 
 // The group's name: its shape and the values of any further axis (not angle, not posture).
