@@ -2,15 +2,22 @@
 # Benchmark (issue 4): the whole paper study at 1 and at 2 jobs; wall time, trajectories,
 # steps, speed-up, and a check that both runs wrote the same files.
 #   tools/bench_study.sh [BUILD_DIR] [STUDY_FILE]
-# Defaults: build/ and experiments/paper.toml. Output goes to a temporary directory.
+# Defaults: build/ and experiments/paper.toml without its film_models line (the paper's
+# study under the paper's film model, 219 cases; the file's second model, "surface", is
+# timed per trajectory by tools/bench_surface.sh). Output goes to a temporary directory.
 set -euo pipefail
 here="$(cd "$(dirname "$0")/.." && pwd)"
 build="${1:-$here/build}"
-study="${2:-$here/experiments/paper.toml}"
 bin="$build/bubbledem"
 [ -x "$bin" ] || { echo "bench_study: no $bin (build first, or give the build directory)" >&2; exit 2; }
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
+if [ -n "${2:-}" ]; then
+  study="$2"
+else
+  study="$work/paper_model.toml"
+  grep -v '^film_models' "$here/experiments/paper.toml" > "$study"
+fi
 
 declare -A wall
 for jobs in 1 2; do
