@@ -1,6 +1,10 @@
 #include "bubbledem/physics/gap.hpp"
 
+#include <algorithm>
+#include <limits>
+
 #include "bubbledem/error.hpp"
+#include "bubbledem/geometry/closest_point.hpp"
 
 namespace bubbledem {
 
@@ -16,10 +20,53 @@ std::unique_ptr<btConvexShape> make_collision_shape(const Shape& shape, double m
   return hull;
 }
 
+namespace {
+constexpr double kCertifiedTo_m = 1e-11;  // 0.01 nm
+
+Eigen::Matrix3d rotation_of(const btTransform& pose) {
+  Eigen::Matrix3d R;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) R(i, j) = pose.getBasis()[i][j];
+  return R;
+}
+Eigen::Vector3d origin_of(const btTransform& pose) {
+  const btVector3& o = pose.getOrigin();
+  return {o.x(), o.y(), o.z()};
+}
+}  // namespace
+
 GapQuery::GapQuery(const btConvexShape& particle, double bubble_radius_m)
-    : particle_(particle),
+    : bubble_radius_m_(bubble_radius_m),
+      particle_(particle),
       bubble_(bubble_radius_m),
       detector_(&particle_, &bubble_, &simplex_, &epa_) {}
+
+GapQuery::GapQuery(const btConvexShape& particle, double bubble_radius_m, const Shape& hull,
+                   double margin_m)
+    : GapQuery(particle, bubble_radius_m) {
+  vertices_ = hull.vertices_m;
+  triangles_ = hull.triangles;
+  margin_m_ = margin_m;
+}
+
+// The closest point over the hull's triangles (the bubble centre o lies outside the hull).
+Gap GapQuery::exact(const btTransform& pose) const {
+  Eigen::Matrix3d R = rotation_of(pose);
+  Eigen::Vector3d x = origin_of(pose), o = -R.transpose() * x;  // o in the body frame
+  double best = std::numeric_limits<double>::infinity();
+  Eigen::Vector3d closest = Eigen::Vector3d::Zero();
+  for (const auto& t : triangles_) {
+    Eigen::Vector3d c = geometry::closest_on_triangle(o, vertices_[t[0]], vertices_[t[1]], vertices_[t[2]]);
+    double d = (c - o).squaredNorm();
+    if (d < best) best = d, closest = c;
+  }
+  double d = std::sqrt(best);
+  Gap g;
+  g.n = R * ((closest - o) / d);
+  g.h_m = d - margin_m_ - bubble_radius_m_;
+  g.c = x + R * closest - margin_m_ * g.n;
+  return g;
+}
 
 Gap GapQuery::operator()(const btTransform& pose) {
   btDiscreteCollisionDetectorInterface::ClosestPointInput input;
@@ -34,7 +81,17 @@ Gap GapQuery::operator()(const btTransform& pose) {
   g.h_m = result.m_distance;
   g.n = Eigen::Vector3d(nb.x(), nb.y(), nb.z()).normalized();
   g.c = Eigen::Vector3d(on_particle.x(), on_particle.y(), on_particle.z());
-  return g;
+  if (vertices_.empty()) return g;
+  // The certificate: the core distance d against the lower bound L along GJK's normal.
+  Eigen::Matrix3d R = rotation_of(pose);
+  Eigen::Vector3d n_body = R.transpose() * g.n;
+  double lower = std::numeric_limits<double>::infinity();
+  for (const auto& v : vertices_) lower = std::min(lower, n_body.dot(v));
+  lower += g.n.dot(origin_of(pose));
+  double d = g.h_m + margin_m_ + bubble_radius_m_;
+  if (d - lower <= kCertifiedTo_m) return g;
+  ++fallbacks_;
+  return exact(pose);
 }
 
 }  // namespace bubbledem

@@ -69,7 +69,11 @@ Simulation::Simulation(const Params& p, const Shape& shape, const Eigen::Quatern
   body_->setActivationState(DISABLE_DEACTIVATION);
   btTransform pose(btQuaternion(q.x(), q.y(), q.z(), q.w()), bt(x0));
   body_->setCenterOfMassTransform(pose);
-  gap_query_ = std::make_unique<GapQuery>(*collision_shape_, p.bubble_radius_m);
+  // A polyhedron's gap is certified against GJK stopping early (gap.hpp).
+  gap_query_ = shape.is_sphere
+                   ? std::make_unique<GapQuery>(*collision_shape_, p.bubble_radius_m)
+                   : std::make_unique<GapQuery>(*collision_shape_, p.bubble_radius_m, shape,
+                                                surface ? p.edge_radius_m : 0);
   update_contact();
 }
 
@@ -97,14 +101,19 @@ Eigen::Quaterniond Simulation::orientation() const {
 }
 
 Mat6 Simulation::mass_matrix() const {
-  const btMatrix3x3& b = body_->getCenterOfMassTransform().getBasis();
-  Eigen::Matrix3d R;
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) R(i, j) = b[i][j];
+  Eigen::Matrix3d R = rotation();
   Mat6 M = Mat6::Zero();
   M.topLeftCorner<3, 3>() = d_.mass_kg * Eigen::Matrix3d::Identity();
   M.bottomRightCorner<3, 3>() = R * inertia_local_.asDiagonal() * R.transpose();
   return M;
+}
+
+Eigen::Matrix3d Simulation::rotation() const {
+  const btMatrix3x3& basis = body_->getCenterOfMassTransform().getBasis();
+  Eigen::Matrix3d R;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) R(i, j) = basis[i][j];
+  return R;
 }
 
 // The gap at the current pose, film rupture (MODEL.md section 4) and the central angle.
@@ -138,9 +147,7 @@ void Simulation::step() {
   if (surface_) {
     surface.geometry = surface_.get();
     surface.cache = &sei_cache_;
-    const btMatrix3x3& basis = body_->getCenterOfMassTransform().getBasis();
-    for (int i = 0; i < 3; ++i)
-      for (int j = 0; j < 3; ++j) surface.rotation(i, j) = basis[i][j];
+    surface.rotation = rotation();
   }
   ForceAssembly a = assemble_forces(p_, d_, s, gap_, film_, surface_ ? &surface : nullptr);
   Vec6 u;

@@ -1,9 +1,15 @@
-// Bullet's GJK gap against exact geometry, 0.5 nm to 1 mm (MODEL.md section 2).
+// Bullet's GJK gap against exact geometry, 0.5 nm to 1 mm (MODEL.md section 2), and the
+// certified gap (GJK checked, exact where it stopped early) against brute force.
 #include <catch2/catch.hpp>
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
+#include <random>
+#include <vector>
 
+#include "bubbledem/geometry/closest_point.hpp"
 #include "bubbledem/physics/gap.hpp"
+#include "bubbledem/shape.hpp"
 
 using namespace bubbledem;
 
@@ -87,5 +93,71 @@ TEST_CASE("polyhedron gap when overlapping the bubble (attached particles)", "[g
     INFO("depth = " << depth << ", exact = " << exact);
     CHECK(exact < 0);
     CHECK(std::abs(g.h_m - exact) < 1e-11);
+  }
+}
+
+namespace {
+// The exact gap by brute force, independent of the hull's triangulation: the closest point of a
+// polytope lies on a triangle of its vertices, and every such triangle lies inside it, so
+// the least distance over all vertex triples is the distance. Minus the margin and R_b.
+double brute_force_gap(const Shape& s, const Eigen::Quaterniond& q, const Eigen::Vector3d& x,
+                       double margin) {
+  std::vector<Eigen::Vector3d> V;
+  for (const auto& v : s.vertices_m) V.push_back(x + q * v);
+  double best = 1e300;
+  for (size_t i = 0; i < V.size(); ++i)
+    for (size_t j = i + 1; j < V.size(); ++j)
+      for (size_t k = j + 1; k < V.size(); ++k)
+        best = std::min(best, geometry::closest_on_triangle(Eigen::Vector3d::Zero(), V[i], V[j], V[k]).norm());
+  return best - margin - R_b;
+}
+}  // namespace
+
+TEST_CASE("certified polyhedron gap: exact where Bullet's GJK stops early", "[gap]") {
+  Shape c = resolve_shape("irregular-c", 100e-6);
+  // A pose found by scanning random poses: GJK reports 125 nm, the gap is 16 nm.
+  Eigen::Quaterniond q(-0.28811551428077764, -0.56968727463847024, -0.7686523270686787,
+                       -0.040242510329505918);
+  Eigen::Vector3d x(-6.5292738123598075e-05, 0.00045202104926110088, -0.00034342045123555141);
+  for (double margin : {0.0, 2e-6}) {
+    auto hull = make_collision_shape(c, margin);
+    GapQuery gjk_alone(*hull, R_b), certified(*hull, R_b, c, margin);
+    double exact = brute_force_gap(c, q, x, margin);
+    Gap raw = gjk_alone(pose(q, x)), g = certified(pose(q, x));
+    INFO("margin " << margin << ": exact " << exact << ", GJK alone " << raw.h_m);
+    CHECK(exact + margin == Approx(15.9744e-9).epsilon(1e-4));
+    CHECK(raw.h_m - exact > 50e-9);  // documents the failure (a newer Bullet may fix it)
+    CHECK(std::abs(g.h_m - exact) < 1e-13);
+    CHECK(std::abs(g.c.norm() - (R_b + exact)) < 1e-12);  // the point is on the gap's far end
+    CHECK(g.n.dot(g.c.normalized()) == Approx(1).epsilon(1e-12));
+    CHECK(certified.exact_fallbacks() == 1);
+  }
+}
+
+TEST_CASE("certified polyhedron gap against brute force at random poses, every shipped shape",
+          "[gap]") {
+  std::mt19937 rng(11);
+  std::normal_distribution<double> N;
+  std::uniform_real_distribution<double> U(0, 1);
+  for (const char* name : {"cube", "irregular-a", "irregular-b", "irregular-c", "irregular-d",
+                           "irregular-e", "irregular-f"}) {
+    Shape s = resolve_shape(name, 100e-6);
+    auto hull = make_collision_shape(s, 2e-6);
+    GapQuery query(*hull, R_b, s, 2e-6);
+    double worst = 0;
+    for (int k = 0; k < 300; ++k) {
+      Eigen::Quaterniond q(N(rng), N(rng), N(rng), N(rng));
+      q.normalize();
+      Eigen::Vector3d dir(N(rng), N(rng), N(rng));
+      dir.normalize();
+      // A centre distance giving gaps from about -1 um to 3 um.
+      Eigen::Vector3d x = dir * (R_b + 2e-6);
+      x += dir * (50e-6 - (brute_force_gap(s, q, x, 2e-6) + 2e-6)) + dir * (4e-6 * U(rng) - 1e-6);
+      double exact = brute_force_gap(s, q, x, 2e-6);
+      worst = std::max(worst, std::abs(query(pose(q, x)).h_m - exact));
+    }
+    INFO(name << ": worst |certified - exact| " << worst << " m, GJK uncertified in "
+              << query.exact_fallbacks() << " of 300");
+    CHECK(worst < 1e-11);
   }
 }

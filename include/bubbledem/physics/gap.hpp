@@ -7,7 +7,9 @@
 #include <BulletCollision/NarrowPhaseCollision/btVoronoiSimplexSolver.h>
 
 #include <Eigen/Core>
+#include <array>
 #include <memory>
+#include <vector>
 
 #include "bubbledem/shape.hpp"
 
@@ -27,12 +29,30 @@ std::unique_ptr<btConvexShape> make_collision_shape(const Shape& shape, double m
 // The bubble is a btSphereShape at the origin, whose core is a point and whose margin is R_b:
 // GJK then works on point-versus-hull distances, which stay exact (no EPA) for any overlap
 // short of the bubble centre entering the particle.
+//
+// Given the polyhedron, every answer is certified. Bullet's GJK can stop early on a hull: at
+// about 1 % of random poses of irregular-c its gap is tens to hundreds of nm too large (16 nm
+// reported as 125 nm), enough to miss a rupture at h_crit ~ 60 nm. Its distance d from the
+// bubble centre o to the hull's core is an upper bound; for its normal n, every hull point p
+// has |p - o| >= n.(p - o), so L = min over the vertices of n.(v - o) is a lower bound. If
+// d - L exceeds 0.01 nm the gap is computed exactly instead (the closest point over the hull's
+// triangles, geometry/closest_point.hpp).
 class GapQuery {
  public:
-  GapQuery(const btConvexShape& particle, double bubble_radius_m);
+  GapQuery(const btConvexShape& particle, double bubble_radius_m);  // GJK alone (the sphere)
+  // Certified, for the polyhedron `hull` (body frame) with Bullet margin margin_m.
+  GapQuery(const btConvexShape& particle, double bubble_radius_m, const Shape& hull,
+           double margin_m);
   Gap operator()(const btTransform& particle_pose);
+  long exact_fallbacks() const { return fallbacks_; }  // answers GJK did not certify
 
  private:
+  Gap exact(const btTransform& pose) const;
+
+  std::vector<Eigen::Vector3d> vertices_;
+  std::vector<std::array<int, 3>> triangles_;
+  double margin_m_ = 0, bubble_radius_m_ = 0;
+  long fallbacks_ = 0;
   const btConvexShape& particle_;
   btSphereShape bubble_;
   btVoronoiSimplexSolver simplex_;

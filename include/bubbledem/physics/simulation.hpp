@@ -39,6 +39,7 @@ class Simulation {
 
  private:
   double choose_dt(const ForceAssembly& a) const;
+  Eigen::Matrix3d rotation() const;  // body -> world
   Mat6 mass_matrix() const;
   void update_contact();
   void set_velocity(const Vec6& u);
