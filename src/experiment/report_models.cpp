@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <optional>
@@ -139,25 +140,47 @@ std::string effect_rows(const Models& M, std::string& verdict) {
   return t + "\n";
 }
 
+// The cases of one outcome, by shape and posture, each with its contact angles:
+// "irregular-a posture 7 (θ = 35.6, 55.4, 85.7°)".
+std::string outcome_list(const Study& s, const std::vector<const Case*>& of) {
+  size_t posture = s.axis_index("posture");
+  std::vector<std::pair<std::string, std::string>> groups;  // (shape and posture, angles)
+  for (const Case* c : of) {
+    std::string key = c->labels[0];
+    if (posture < c->labels.size() && !c->labels[posture].empty()) key += " posture " + c->labels[posture];
+    auto g = std::find_if(groups.begin(), groups.end(), [&](const auto& e) { return e.first == key; });
+    if (g == groups.end()) groups.emplace_back(key, c->labels[1]);
+    else g->second += ", " + c->labels[1];
+  }
+  std::string out;
+  for (const auto& [key, angles] : groups)
+    out += fmt::format("{}{} (θ = {}°)", out.empty() ? "" : "; ", key, angles);
+  return out;
+}
+
 // Cases whose whole offset range had one outcome (critical.hpp), per model.
 std::string uniform_outcomes(const Study& s, size_t axis, const std::vector<Case>& cases,
                              const std::vector<nlohmann::json>& records) {
   std::string out;
   for (const auto& m : s.axes[axis].labels) {
-    int never = 0, always = 0, n = 0;
-    std::string which;
+    int n = 0;
+    std::vector<const Case*> never, always;
     for (size_t i = 0; i < cases.size() && i < records.size(); ++i) {
       if (cases[i].labels[axis] != m) continue;
       ++n;
       std::string o = records[i].value("outcome", "bracketed");
-      never += o == "never_captured", always += o == "always_captured";
-      if (o != "bracketed" && which.size() < 400) which += (which.empty() ? "" : ", ") + cases[i].id;
+      if (o == "never_captured") never.push_back(&cases[i]);
+      if (o == "always_captured") always.push_back(&cases[i]);
     }
-    if (never + always > 0)
+    if (!never.empty())
       out += fmt::format("- {} model: {} of {} cases never captured at any offset (R_c = 0, "
-                         "P_cap = 0, φ_c the head-on run's collision angle, ≈ 0°), {} always "
-                         "captured; they enter the means as such ({}).\n",
-                         m, never, n, always, which);
+                         "P_cap = 0, φ_c the head-on run's collision angle, ≈ 0°; they enter "
+                         "the means as such): {}.\n",
+                         m, never.size(), n, outcome_list(s, never));
+    if (!always.empty())
+      out += fmt::format("- {} model: {} of {} cases captured at every offset up to the "
+                         "search's limit: {}.\n",
+                         m, always.size(), n, outcome_list(s, always));
   }
   return out.empty() ? "" : out + "\n";
 }
