@@ -18,7 +18,8 @@ using forces::kPi;
 using geometry::closest_on_triangle;
 
 struct Local {
-  Vector3d p, n;  // body-frame point on the surface and its outward normal
+  Vector3d p, n;       // body-frame point on the surface and its outward normal
+  double density = 1;  // area per parameter area, relative to the patch's area() scale
 };
 
 // One evaluated point: its parameter on the patch, world position, gap and facing weight
@@ -54,7 +55,7 @@ class Integrator {
     double r = pt.p.norm();
     pt.m = pt.p / r;
     pt.h = r - R_b_;
-    double w = -(R_ * l.n).dot(pt.m);
+    double w = -(R_ * l.n).dot(pt.m) * l.density;
     if (w > 0) {  // each kernel within its own range
       double hs = std::max(pt.h, laws_.cutoff_m);
       if (hs < h_cube_) pt.k3 = w / (hs * hs * hs);
@@ -300,13 +301,18 @@ struct FacePatch {
 };
 
 // An edge cylinder: parameter (t in [0, 1] along the edge, phi in [0, Phi] from n1 to n2).
-// Developable: the area is L r_e times the parameter area.
+// Developable: the area is L r_e dt dphi.
+// The angle enters through tau = tan(phi / 2) (phi < pi on a convex hull), whose normal
+// ((1 - tau^2) n1 + 2 tau b) / (1 + tau^2) needs no trigonometry; dphi = 2 dtau / (1 + tau^2)
+// is each point's density.
 struct EdgePatch {
   Vector3d a, e, n1, b;  // start, edge vector, first normal, unit normal to n1 towards n2
   double r_e, scale;     // scale = L r_e
+  static double tau(double phi) { return std::tan(0.5 * phi); }
   Local at(const Vector3d& q) const {
-    Vector3d n = std::cos(q.y()) * n1 + std::sin(q.y()) * b;
-    return {a + q.x() * e + r_e * n, n};
+    double t2 = q.y() * q.y(), d = 1 / (1 + t2);
+    Vector3d n = ((1 - t2) * d) * n1 + (2 * q.y() * d) * b;
+    return {a + q.x() * e + r_e * n, n, 2 * d};
   }
   Vector3d mid(const Vector3d& p, const Vector3d& q) const { return 0.5 * (p + q); }
   Vector3d centroid(const Vector3d& p, const Vector3d& q, const Vector3d& r) const {
@@ -407,7 +413,8 @@ void integrate_edges(Integrator& in, const SurfaceGeometry& g, double R_b) {
       double t0 = w.t0 + (w.t1 - w.t0) * k / pieces, t1 = w.t0 + (w.t1 - w.t0) * (k + 1) / pieces;
       Vector3d mid = e.a + 0.5 * (t0 + t1) * ev;
       if ((mid - o).norm() - 0.5 * (t1 - t0) * L - r_e - R_b > in.h_range()) continue;
-      in.rectangle(patch, t0, t1, w.f0, w.f1, t, f_low);
+      in.rectangle(patch, t0, t1, EdgePatch::tau(w.f0), EdgePatch::tau(w.f1), t,
+                   EdgePatch::tau(f_low));
     }
   }
 }
