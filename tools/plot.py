@@ -224,22 +224,46 @@ def figure5(run, out_dir, formats):
 # --------------------------------------------------------------------------- study figures
 
 
-def study_tables(study_dir):
-    """{film model: study table}: a study with a film_model column (film_models axis) gives one
-    table per model, in the order they appear; without one, {"": table}."""
+# The further study axes that get figures of their own, as summary.csv columns: a variant
+# is one value of each; its figures' file suffix and title part (report.cpp, figure_variants,
+# names them the same way).
+AXIS_COLUMNS = {
+    "film_model": (lambda v: "" if v == "paper" else f"_{v}", lambda v: f"film.model = {v}"),
+    "edge_radius_um": (lambda v: f"_re{v}um", lambda v: f"r_e = {v} µm"),
+}
+
+
+def study_variants(study_dir):
+    """[{column: value}]: every combination of the further axes' values in summary.csv, in the
+    order they appear; [{}] without any."""
     summary = pathlib.Path(study_dir) / "summary.csv"
     if not summary.is_file():
-        return {"": study_table(study_dir)}
+        return [{}]
     rows = read_csv(summary, ["shape"])
-    if "film_model" not in rows[0]:
-        return {"": study_table(study_dir)}
-    models = list(dict.fromkeys(r["film_model"] for r in rows))
-    return {m: study_table(study_dir, m) for m in models}
+    variants = [{}]
+    for col in AXIS_COLUMNS:
+        if col in rows[0]:
+            values = list(dict.fromkeys(r[col] for r in rows if r[col] != ""))
+            variants = [dict(v, **{col: x}) for v in variants for x in values]
+    return variants
 
 
-def study_table(study_dir, film_model=None):
-    """{quantity: {(shape, theta): (mean, std)}} from summary.csv (the rows of one film model
-    if given), or from study.csv."""
+def variant_names(variant):
+    """(file suffix, title part) of a variant."""
+    suffix = "".join(AXIS_COLUMNS[c][0](v) for c, v in variant.items())
+    title = ", ".join(AXIS_COLUMNS[c][1](v) for c, v in variant.items())
+    return suffix, title
+
+
+def study_tables(study_dir):
+    """[(variant, study table)] for every variant (study_variants)."""
+    return [(v, study_table(study_dir, v)) for v in study_variants(study_dir)]
+
+
+def study_table(study_dir, variant=None):
+    """{quantity: {(shape, theta): (mean, std)}} from summary.csv (the rows of one variant if
+    given: a row whose axis column is empty, the sphere's edge radius, belongs to every
+    variant), or from study.csv."""
     study_dir = pathlib.Path(study_dir)
     if not study_dir.is_dir():
         raise InputError(f"{study_dir}: no such study directory")
@@ -248,7 +272,7 @@ def study_table(study_dir, film_model=None):
     if summary.is_file():
         cols = ["shape", "theta_deg"] + [c for q in QUANTITIES.values() for c in q[:2]]
         for i, r in enumerate(read_csv(summary, cols), start=2):
-            if film_model is not None and r.get("film_model") != film_model:
+            if variant and any(r.get(c) not in (v, "") for c, v in variant.items()):
                 continue
             key = (r["shape"], number(r, "theta_deg", summary, i))
             for q, (mean, std, *_rest) in QUANTITIES.items():
@@ -277,11 +301,12 @@ def shape_positions(keys):
     return shapes, {s: i for i, s in enumerate(shapes)}
 
 
-def study_figure(table, quantity, out_dir, formats, film_model=""):
+def study_figure(table, quantity, out_dir, formats, variant=None):
     mean_col, _std, _col, ylabel, stem = QUANTITIES[quantity]
-    title_model = f", film.model = {film_model}" if film_model else ""
-    if film_model and film_model != "paper":
-        stem = f"{stem}_{film_model}"
+    suffix, title = variant_names(variant or {})
+    title_model = f", {title}" if title else ""
+    figure_number = stem.split("_")[0][6:]
+    stem += suffix
     data = table[quantity]
     shapes, pos = shape_positions(data.keys())
     thetas = sorted({t for _, t in data.keys()})
@@ -315,9 +340,44 @@ def study_figure(table, quantity, out_dir, formats, film_model=""):
     ax.set_xlabel("shape (sphericity decreasing from a to f)")
     ax.grid(axis="y", alpha=0.3)
     ax.legend(fontsize=8)
-    ax.set_title(f"Figure {stem.split('_')[0][6:]}: mean ± std over postures ({mean_col})"
+    ax.set_title(f"Figure {figure_number}: mean ± std over postures ({mean_col})"
                  f"{title_model}", fontsize=9)
     return save(fig, out_dir, stem, formats)
+
+
+def edge_radius_figure(study_dir, out_dir, formats):
+    """phi_c, P_cap and tau_c against the edge radius r_e, a line per shape (the sphere, which
+    has no edges, as a dashed level), at theta = 55.4 deg if the study has it, else its first
+    angle; only for a study with an edge_radii_um axis (other axes at their first value)."""
+    variants = [v for v in study_variants(study_dir) if "edge_radius_um" in v]
+    if not variants:
+        return []
+    first = {c: v for c, v in variants[0].items() if c != "edge_radius_um"}
+    variants = [v for v in variants if all(v[c] == x for c, x in first.items())]
+    radii = [float(v["edge_radius_um"]) for v in variants]
+    tables = [study_table(study_dir, v) for v in variants]
+    keys = set().union(*(t["phi_c"].keys() for t in tables))
+    thetas = sorted({t for _, t in keys})
+    theta = 55.4 if 55.4 in thetas else thetas[0]
+    shapes, _ = shape_positions(keys)
+    fig, axes = plt.subplots(1, 3, figsize=(13, 4))
+    fig.subplots_adjust(wspace=0.35)
+    for ax, q in zip(axes, QUANTITIES):
+        for s in shapes:
+            ys = [t[q].get((s, theta), (math.nan, 0))[0] for t in tables]
+            style = dict(ls="--", color="black") if s == "sphere" else dict(marker="o", ms=4)
+            ax.plot(radii, ys, label=s, lw=1, **style)
+        ax.set_xscale("log")
+        ax.set_xticks(radii, [f"{r:g}" for r in radii])
+        ax.minorticks_off()
+        ax.set_xlabel("edge radius $r_e$ (µm)")
+        ax.set_ylabel(QUANTITIES[q][3])
+        ax.grid(alpha=0.3)
+    axes[0].legend(fontsize=7)
+    _, title = variant_names(first)
+    fig.suptitle(f"Mean over postures against the edge radius, θ = {theta:g}°"
+                 + (f", {title}" if title else ""), fontsize=10)
+    return save(fig, out_dir, "figure_edge_radius", formats)
 
 
 # ------------------------------------------------------------------------------- montage
@@ -376,8 +436,10 @@ def main(argv):
             written = figure5(run, out, formats) + figure7(run, out, formats)
         elif a.command == "study":
             out = pathlib.Path(a.out or pathlib.Path(a.study_dir) / "plots")
-            written = [p for model, table in study_tables(a.study_dir).items() for q in QUANTITIES
-                       for p in study_figure(table, q, out, a.formats.split(","), model)]
+            formats = a.formats.split(",")
+            written = [p for variant, table in study_tables(a.study_dir) for q in QUANTITIES
+                       for p in study_figure(table, q, out, formats, variant)]
+            written += edge_radius_figure(a.study_dir, out, formats)
         else:
             written = montage(a.images, a.labels, a.out, a.columns)
     except InputError as e:

@@ -447,22 +447,39 @@ std::string differences_note() {
          "0.13°/µm times that.\n\n";
 }
 
+// The figures' variants: every combination of the film-model and edge-radius values, as
+// (file suffix, caption part); tools/plot.py (AXIS_COLUMNS) names them the same way.
+std::vector<std::pair<std::string, std::string>> figure_variants(const Study& s) {
+  std::vector<std::pair<std::string, std::string>> out{{"", ""}};
+  auto extend = [&](const char* column, auto suffix, auto caption) {
+    size_t axis = s.axis_index(column);
+    if (axis >= s.axes.size()) return;
+    std::vector<std::pair<std::string, std::string>> next;
+    for (const auto& [sx, cap] : out)
+      for (const auto& v : s.axes[axis].labels)
+        next.emplace_back(sx + suffix(v), (cap.empty() ? "" : cap + ", ") + caption(v));
+    out = next;
+  };
+  extend("film_model", [](const std::string& v) { return v == "paper" ? std::string() : "_" + v; },
+         [](const std::string& v) { return "film.model = " + v; });
+  extend("edge_radius_um", [](const std::string& v) { return "_re" + v + "um"; },
+         [](const std::string& v) { return "r_e = " + v + " µm"; });
+  return out;
+}
+
 std::string figures_section(const Study& s) {
   std::string t = "## Figures\n\n"
                   "Made from this directory by `/usr/bin/python3 tools/plot.py study DIR` "
                   "(`tools/main_job.sh` runs it); the paper's values are the open markers.\n\n";
-  std::vector<std::string> suffixes{""};
-  size_t axis = s.axis_index("film_model");
-  if (axis < s.axes.size())
-    for (const auto& m : s.axes[axis].labels)
-      if (m != "paper") suffixes.push_back("_" + m);
-  for (const auto& x : suffixes) {
-    std::string model = x.empty() ? "" : fmt::format(" (film.model = {})", x.substr(1));
+  for (const auto& [x, caption] : figure_variants(s)) {
+    std::string model = caption.empty() ? "" : " (" + caption + ")";
     t += fmt::format("![Figure 11: critical collision angle{0}](plots/figure11_critical_angle{1}.png)\n\n"
                      "![Figure 13: capture probability{0}](plots/figure13_capture_probability{1}.png)\n\n"
                      "![Figure 14: critical induction time{0}](plots/figure14_induction_time{1}.png)\n\n",
                      model, x);
   }
+  if (s.axis_index("edge_radius_um") < s.axes.size())
+    t += "![φ_c, P_cap and τ_c against the edge radius](plots/figure_edge_radius.png)\n\n";
   return t;
 }
 
@@ -477,7 +494,7 @@ std::string study_report(const Study& s, const std::vector<Case>& cases,
   return header(s, cases, case_records) + results_table(s, groups) + velocity_section(case_records) +
          angle_section(L) + probability_section(L) + induction_section(L, case_records) +
          figure7_section(s, cases, case_records, collision_records) + findings_section(L) +
-         film_models_section(s, cases, case_records, groups) + differences_note() + figures_section(s);
+         further_axis_sections(s, cases, case_records, groups) + differences_note() + figures_section(s);
 }
 
 }  // namespace bubbledem::study

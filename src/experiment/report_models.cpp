@@ -54,26 +54,42 @@ double paper_effect(int quantity, int theta_index) {
                          : paper::kTauSphereMinusIrregular[theta_index];
 }
 
+// Another further axis than `axis` (not shape, angle or posture).
+bool other_further(const Study& s, size_t a, size_t axis) {
+  const std::string& c = s.axes[a].def.column;
+  return a != axis && a != 0 && c != "theta_deg" && c != "posture";
+}
+
 struct Models {
   const Study& s;
   const std::vector<Group>& groups;
-  size_t axis;  // the film_model axis
-  const Group* find(const std::string& model, const std::string& shape, double theta) const {
+  size_t axis;                                        // the axis compared
+  std::function<std::string(const std::string&)> name;  // "paper model", "r_e = 2 µm"
+  // At this axis value ("" where the axis does not apply: the sphere), and at the first
+  // value of every other further axis.
+  bool at(const std::vector<std::string>& labels, const std::string& value) const {
+    if (labels[axis] != value && !labels[axis].empty()) return false;
+    for (size_t a = 1; a < s.axes.size(); ++a)
+      if (other_further(s, a, axis) && !labels[a].empty() && labels[a] != s.axes[a].labels.front())
+        return false;
+    return true;
+  }
+  const Group* find(const std::string& value, const std::string& shape, double theta) const {
     for (const auto& g : groups)
-      if (g.labels[axis] == model && g.labels[0] == shape && std::abs(g.theta_deg - theta) < 1e-6)
+      if (at(g.labels, value) && g.labels[0] == shape && std::abs(g.theta_deg - theta) < 1e-6)
         return &g;
     return nullptr;
   }
-  Opt get(int q, const std::string& model, const std::string& shape, double theta) const {
-    const Group* g = find(model, shape, theta);
+  Opt get(int q, const std::string& value, const std::string& shape, double theta) const {
+    const Group* g = find(value, shape, theta);
     return g ? Opt(kQuantities[q].get(*g)) : std::nullopt;
   }
   // mean(a-f) - sphere (sphere - mean(a-f) for tau_c), when every shape is there.
-  Opt effect(int q, const std::string& model, double theta) const {
-    Opt sphere = get(q, model, "sphere", theta);
+  Opt effect(int q, const std::string& value, double theta) const {
+    Opt sphere = get(q, value, "sphere", theta);
     double sum = 0;
     for (const char* n : paper::kIrregular) {
-      Opt v = get(q, model, n, theta);
+      Opt v = get(q, value, n, theta);
       if (!v || !sphere) return std::nullopt;
       sum += *v / paper::kIrregular.size();
     }
@@ -85,7 +101,7 @@ std::string per_shape_table(const Models& M) {
   const auto& models = M.s.axes[M.axis].labels;
   std::string head = "| shape | θ (°) |", rule = "| --- | ---: |";
   for (const auto& q : kQuantities) {
-    for (const auto& m : models) head += fmt::format(" {} {} model ({}) |", q.name, m, q.unit);
+    for (const auto& m : models) head += fmt::format(" {} {} ({}) |", q.name, M.name(m), q.unit);
     head += fmt::format(" {} paper ({}) |", q.name, q.unit);
     for (size_t k = 0; k <= models.size(); ++k) rule += " ---: |";
   }
@@ -108,7 +124,7 @@ std::string per_shape_table(const Models& M) {
 std::string effect_rows(const Models& M, std::string& verdict) {
   const auto& models = M.s.axes[M.axis].labels;
   std::string t = "| quantity | θ (°) | paper |";
-  for (const auto& m : models) t += fmt::format(" {} model |", m);
+  for (const auto& m : models) t += fmt::format(" {} |", M.name(m));
   t += "\n| --- | ---: | ---: |";
   for (size_t k = 0; k < models.size(); ++k) t += " ---: |";
   t += "\n";
@@ -130,9 +146,9 @@ std::string effect_rows(const Models& M, std::string& verdict) {
     }
     for (size_t k = 0; k < models.size(); ++k)
       if (n[k] > 0)
-        verdict += fmt::format("- {}: the {} model gives {:.0f} % of the paper's shape effect "
+        verdict += fmt::format("- {}, {}: {:.0f} % of the paper's shape effect "
                                "(mean over {} angle{}: {:+.{}f} {} against the paper's {:+.{}f} {}).\n",
-                               kQuantities[q].name, models[k], 100 * model_sum[k] / paper_sum[k], n[k],
+                               kQuantities[q].name, M.name(models[k]), 100 * model_sum[k] / paper_sum[k], n[k],
                                n[k] > 1 ? "s" : "", model_sum[k] / n[k], kQuantities[q].decimals,
                                kQuantities[q].unit, paper_sum[k] / n[k], kQuantities[q].decimals,
                                kQuantities[q].unit);
@@ -158,52 +174,79 @@ std::string outcome_list(const Study& s, const std::vector<const Case*>& of) {
   return out;
 }
 
-// Cases whose whole offset range had one outcome (critical.hpp), per model.
-std::string uniform_outcomes(const Study& s, size_t axis, const std::vector<Case>& cases,
+// Cases whose whole offset range had one outcome (critical.hpp), per axis value.
+std::string uniform_outcomes(const Models& M, const std::vector<Case>& cases,
                              const std::vector<nlohmann::json>& records) {
+  const Study& s = M.s;
   std::string out;
-  for (const auto& m : s.axes[axis].labels) {
+  for (const auto& m : s.axes[M.axis].labels) {
     int n = 0;
     std::vector<const Case*> never, always;
     for (size_t i = 0; i < cases.size() && i < records.size(); ++i) {
-      if (cases[i].labels[axis] != m) continue;
+      if (cases[i].labels[M.axis] != m || !M.at(cases[i].labels, m)) continue;
       ++n;
       std::string o = records[i].value("outcome", "bracketed");
       if (o == "never_captured") never.push_back(&cases[i]);
       if (o == "always_captured") always.push_back(&cases[i]);
     }
     if (!never.empty())
-      out += fmt::format("- {} model: {} of {} cases never captured at any offset (R_c = 0, "
+      out += fmt::format("- {}: {} of {} cases never captured at any offset (R_c = 0, "
                          "P_cap = 0, φ_c the head-on run's collision angle, ≈ 0°; they enter "
                          "the means as such): {}.\n",
-                         m, never.size(), n, outcome_list(s, never));
+                         M.name(m), never.size(), n, outcome_list(s, never));
     if (!always.empty())
-      out += fmt::format("- {} model: {} of {} cases captured at every offset up to the "
+      out += fmt::format("- {}: {} of {} cases captured at every offset up to the "
                          "search's limit: {}.\n",
-                         m, always.size(), n, outcome_list(s, always));
+                         M.name(m), always.size(), n, outcome_list(s, always));
   }
   return out.empty() ? "" : out + "\n";
 }
 
-}  // namespace
+// One section per further axis that a study may compare side by side.
+struct AxisSection {
+  const char* column;
+  const char* title;
+  const char* intro;
+  const char* each;  // "each model", "each edge radius"
+  std::string (*name)(const std::string&);
+};
+const AxisSection kSections[] = {
+    {"film_model", "Film models side by side (`film_models` axis)",
+     "Means over the postures, per shape and contact angle, under each film model; the paper's "
+     "value where MODEL.md section 10 gives one (all at θ = 55.4°). The sphere is the same "
+     "under both models (the analytic sphere is its own Derjaguin limit).",
+     "each model", [](const std::string& m) { return m + " model"; }},
+    {"edge_radius_um", "By edge radius (`edge_radii_um` axis)",
+     "Means over the postures, per shape and contact angle, at each edge and vertex rounding "
+     "radius r_e (`shape.edge_radius_um`, which acts only under film.model = \"surface\"); the "
+     "paper's value where MODEL.md section 10 gives one (all at θ = 55.4°). The sphere has no "
+     "edges: one case per angle.",
+     "each edge radius", [](const std::string& m) { return "r_e = " + m + " µm"; }},
+};
 
-std::string film_models_section(const Study& s, const std::vector<Case>& cases,
-                                const std::vector<nlohmann::json>& records,
-                                const std::vector<Group>& groups) {
-  size_t axis = s.axis_index("film_model");
+std::string axis_section(const AxisSection& d, const Study& s, const std::vector<Case>& cases,
+                         const std::vector<nlohmann::json>& records, const std::vector<Group>& groups) {
+  size_t axis = s.axis_index(d.column);
   if (axis >= s.axes.size() || s.axes[axis].labels.size() < 2) return "";
-  Models M{s, groups, axis};
+  Models M{s, groups, axis, d.name};
   std::string verdict;
   std::string effects = effect_rows(M, verdict);
-  return "## Film models side by side (`film_models` axis)\n\n"
-         "Means over the postures, per shape and contact angle, under each film model; the "
-         "paper's value where MODEL.md section 10 gives one (all at θ = 55.4°). The sphere is "
-         "the same under both models (the analytic sphere is its own Derjaguin limit).\n\n" +
-         per_shape_table(M) + uniform_outcomes(s, axis, cases, records) +
-         "### How much of the paper's shape effect each model reproduces\n\n"
+  return fmt::format("## {}\n\n{}\n\n", d.title, d.intro) + per_shape_table(M) +
+         uniform_outcomes(M, cases, records) +
+         fmt::format("### How much of the paper's shape effect {} reproduces\n\n", d.each) +
          "The paper's shape effect is the mean of irregular-a…f minus the sphere (for τ_c the "
          "sphere minus the mean: the paper finds irregular particles faster).\n\n" +
          (verdict.empty() ? "Not all seven shapes are in this study.\n\n" : effects + verdict + "\n");
+}
+
+}  // namespace
+
+std::string further_axis_sections(const Study& s, const std::vector<Case>& cases,
+                                  const std::vector<nlohmann::json>& records,
+                                  const std::vector<Group>& groups) {
+  std::string out;
+  for (const auto& d : kSections) out += axis_section(d, s, cases, records, groups);
+  return out;
 }
 
 }  // namespace bubbledem::study

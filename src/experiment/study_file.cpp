@@ -248,6 +248,7 @@ const std::vector<AxisDefinition>& axis_definitions() {
       {"postures", "release.posture", "posture", true},
       // Further axes are optional lists in [study], applied as their config key:
       {"film_models", "film.model", "film_model", false},
+      {"edge_radii_um", "shape.edge_radius_um", "edge_radius_um", true},  // the sphere has none
   };
   return defs;
 }

@@ -151,6 +151,12 @@ TEST_CASE("study: bad study files are rejected clearly and leave no output", "[s
       {"[study]\nshapes = [\"sphere\"]\ntheta_deg = [55.4]\n[particle]\ndiameter = 1\n",
        "unknown key 'particle.diameter'"},
       {"[study]\nshapes = [\"sphere\"]\ntheta_deg = [40]\n", "case sphere/theta_deg=40"},
+      {"[study]\nshapes = [\"cube\"]\ntheta_deg = [55.4]\nfilm_models = [\"fast\"]\n",
+       "study.film_models"},
+      {"[study]\nshapes = [\"cube\"]\ntheta_deg = [55.4]\nedge_radii_um = [2, -1]\n",
+       "study.edge_radii_um"},
+      {"[study]\nshapes = [\"cube\"]\ntheta_deg = [55.4]\nedge_radii_um = [2, 2]\n",
+       "'2' is listed twice"},
   };
   for (const auto& b : cases) {
     fs::path study = write_study("bad", b.body), out = fresh_dir("bad_out");
@@ -160,6 +166,28 @@ TEST_CASE("study: bad study files are rejected clearly and leave no output", "[s
     CHECK_THAT(r.output, Contains(b.message));
     CHECK_FALSE(fs::exists(out));
   }
+}
+
+TEST_CASE("study: an edge_radii_um axis gives a column and a side-by-side section", "[study][cli][surface]") {
+  fs::path study = write_study("edge_radii",
+                               "[study]\nname = \"edge_radii\"\nshapes = [\"sphere\", \"irregular-e\"]\n"
+                               "theta_deg = [55.4]\npostures = [0]\nedge_radii_um = [1, 4]\n"
+                               "[film]\nmodel = \"surface\"\n[critical]\ntolerance_um = 4\n");
+  fs::path out = fresh_dir("edge_radii_out");
+  Run r = run_cli("study " + study.string() + " --out " + out.string());
+  INFO(r.output);
+  REQUIRE(r.code == 0);
+  std::string summary = read(out / "summary.csv"), report = read(out / "report.md");
+  CHECK_THAT(summary, Contains("edge_radius_um"));
+  CHECK_THAT(summary, Contains("irregular-e,0.7980,55.4,1,"));
+  CHECK_THAT(summary, Contains("irregular-e,0.7980,55.4,4,"));
+  CHECK_THAT(report, Contains("## By edge radius (`edge_radii_um` axis)"));
+  CHECK_THAT(report, Contains("φ_c r_e = 1 µm (°)"));
+  CHECK_THAT(report, Contains("use shape.edge_radius_um = 1"));  // the comparisons' value
+  CHECK_THAT(report, Contains("plots/figure11_critical_angle_re4um.png"));  // tools/plot.py's names
+  CHECK_THAT(report, Contains("plots/figure_edge_radius.png"));
+  // The sphere has no edges: one case, whatever the axis holds (3 cases in all).
+  CHECK_THAT(r.output, Contains("3 cases"));
 }
 
 TEST_CASE("critical writes critical.json and the trajectory at R_c", "[critical][cli]") {
