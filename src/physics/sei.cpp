@@ -143,9 +143,22 @@ class Integrator {
       leaf(patch.area(t.a, t.b, t.c), a, b, c, eval(qg, patch.at(qg)));
       return;
     }
-    ++out_.leaves;
     nodes_.clear();
     flat_triangle_nodes(t, o_body_, R_b_, h_low, h_range_, breaks(), nodes_);
+    add_nodes();
+  }
+
+  // A vertex sphere by the same rule; false if it must be subdivided instead.
+  bool sphere_patch(const SpherePatch& s) {
+    nodes_.clear();
+    if (!sphere_patch_nodes(s, o_body_, R_b_, h_range_, breaks(), nodes_)) return false;
+    add_nodes();
+    return true;
+  }
+
+  // The rule's nodes (body frame) into the faces' sums.
+  void add_nodes() {
+    ++out_.leaves;
     out_.evaluations += static_cast<long>(nodes_.size());
     for (const GapNode& nd : nodes_) {
       double hs = std::max(nd.h_m, laws_.cutoff_m);
@@ -163,7 +176,7 @@ class Integrator {
   }
 
   SeiResult finish() {
-    s3_ += R_ * face_s3_;  // the faces' sums are in the body frame
+    s3_ += R_ * face_s3_;  // the rules' sums are in the body frame
     sEc_ += R_ * face_sEc_;
     sEs_ += R_ * face_sEs_;
     // van der Waals and hydrophobic pressures are -A/(6 pi h^3) and -K/(6 pi h^3).
@@ -340,7 +353,7 @@ struct VertexPatch {
 };
 
 void integrate_faces(Integrator& in, const SurfaceGeometry& g, double R_b,
-                     SeiSettings::FaceRule rule) {
+                     SeiSettings::Rule rule) {
   const Vector3d& o = in.bubble_centre_body();
   for (const auto& f : g.faces) {
     double side = f.n.dot(f.a - o);  // distance of the bubble centre from the face plane
@@ -349,7 +362,7 @@ void integrate_faces(Integrator& in, const SurfaceGeometry& g, double R_b,
     double far = std::max(-side, (f.centroid - o).norm() - f.radius);
     if (far - R_b > in.h_range()) continue;
     Vector3d low = closest_on_triangle(o, f.a, f.b, f.c);
-    if (rule == SeiSettings::FaceRule::subdivide)
+    if (rule == SeiSettings::Rule::subdivide)
       in.triangle(FacePatch{f.n}, f.a, f.b, f.c, low);
     else
       in.face(FacePatch{f.n}, {f.a, f.b, f.c, f.n}, (low - o).norm() - R_b);
@@ -419,11 +432,13 @@ void integrate_edges(Integrator& in, const SurfaceGeometry& g, double R_b) {
   }
 }
 
-void integrate_vertices(Integrator& in, const SurfaceGeometry& g, double R_b) {
+void integrate_vertices(Integrator& in, const SurfaceGeometry& g, double R_b,
+                        SeiSettings::Rule rule) {
   const Vector3d& o = in.bubble_centre_body();
   double r_e = g.edge_radius_m;
   for (const auto& v : g.vertices) {
     if ((v.v - o).norm() - r_e - R_b > in.h_range()) continue;
+    if (rule == SeiSettings::Rule::radial && in.sphere_patch({v.v, r_e, v.cone})) continue;
     VertexPatch patch{v.v, r_e};
     Vector3d towards = (o - v.v).normalized();  // the sphere's point nearest the bubble centre
     for (size_t i = 0; i < v.cone.size(); ++i) {
@@ -462,7 +477,7 @@ SeiResult integrate_surface(const SurfaceGeometry& g, const SeiLaws& laws,
   integrate_faces(in, g, bubble_radius_m, settings.faces);
   if (g.edge_radius_m > 0) {
     integrate_edges(in, g, bubble_radius_m);
-    integrate_vertices(in, g, bubble_radius_m);
+    integrate_vertices(in, g, bubble_radius_m, settings.vertices);
   }
   return in.finish();
 }

@@ -116,3 +116,37 @@ TEST_CASE("flat-face rule: 1/h^3 force and weight against a brute-force sum", "[
     CHECK((lean_r - lean_b).norm() < 0.02 * lean_b.norm() + 1e-6 * b.vector.norm());
   }
 }
+
+TEST_CASE("sphere-patch rule: the cap within range, its solid angle and its 1/h^3 weight", "[surface]") {
+  // A sphere of r_e = 2 um above the bubble, its cone wide enough to hold the cap within the
+  // range h_max. With k = 1/r^2 the integral of k w dA is the solid angle of that cap seen
+  // from the bubble centre, 2 pi (1 - cos alpha), tan alpha = r_e sin psi_m / (D - r_e cos psi_m),
+  // psi_m the cap's polar angle; the summed direction m points from the bubble centre
+  // through the patch (+z: a pressure P < 0 then pulls the particle towards the bubble).
+  const double r_e = 2e-6, h_v = 10e-9, h_max = 400e-9, D = R_b + h_v + r_e;
+  SpherePatch s{Vector3d(0, 0, D), r_e, {}};
+  for (int k = 0; k < 6; ++k) {  // a cone of half-angle 70 deg about -z, as six normals
+    double a = k * kPi / 3;
+    s.cone.push_back(Vector3d(std::sin(70 * kPi / 180) * std::cos(a),
+                              std::sin(70 * kPi / 180) * std::sin(a), -std::cos(70 * kPi / 180)));
+  }
+  std::vector<GapNode> nodes;
+  REQUIRE(sphere_patch_nodes(s, Vector3d::Zero(), R_b, h_max, {}, nodes));
+  double omega = 0, weight3 = 0;
+  Vector3d force = Vector3d::Zero();
+  for (const auto& n : nodes) {
+    omega += n.scalar_m2 / ((R_b + n.h_m) * (R_b + n.h_m));
+    weight3 += n.scalar_m2 / std::pow(n.h_m, 3);
+    force += n.vector_m2 / std::pow(n.h_m, 3);
+  }
+  double r_max = R_b + h_max;
+  double cos_psi = (D * D + r_e * r_e - r_max * r_max) / (2 * r_e * D), sin_psi = std::sqrt(1 - cos_psi * cos_psi);
+  double alpha = std::atan2(r_e * sin_psi, D - r_e * cos_psi);
+  CHECK(omega == Approx(2 * kPi * (1 - std::cos(alpha))).epsilon(1e-6));
+  // Derjaguin for a sphere r_e against the bubble, the 1/h^3 weight's integral:
+  // pi R* (h_v^-2 - h_max^-2) with R* = r_e R_b / (r_e + R_b), to O(h/r_e).
+  double R_star = r_e * R_b / (r_e + R_b);
+  CHECK(weight3 == Approx(kPi * R_star * (1 / (h_v * h_v) - 1 / (h_max * h_max))).epsilon(0.02));
+  CHECK(force.z() == Approx(weight3).epsilon(1e-3));  // m ~ +z over the small cap
+  CHECK(force.head<2>().norm() < 1e-9 * std::abs(force.z()));
+}

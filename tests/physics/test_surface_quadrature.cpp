@@ -1,12 +1,13 @@
 // The SEI quadrature's own accuracy: the default settings against a ten times finer
-// refinement (refine_fraction 0.05, faces subdivided like the other patches rather than by
-// the flat-face rule), forces within 2.5 % of the surface forces' size and
+// refinement (refine_fraction 0.05, faces and vertices subdivided like the edges rather than
+// by the radial rules), forces within 2.5 % of the surface forces' size and
 // the lubrication radius within 3 %, on the cube with an edge, a vertex and a face towards the bubble and on an
 // irregular fragment in a few orientations, at gaps through the film stage.
 #include <catch2/catch.hpp>
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <random>
 
 #include "bubbledem/config.hpp"
 #include "bubbledem/experiment/trajectory.hpp"
@@ -54,7 +55,8 @@ TEST_CASE("SEI quadrature: default refinement within 2.5 % of a ten times finer 
   SeiSettings fine;
   fine.refine_fraction = 0.05;
   fine.max_depth = 30;
-  fine.faces = SeiSettings::FaceRule::subdivide;  // an independent check of the flat-face rule
+  // An independent check of the radial rules for faces and vertices:
+  fine.faces = fine.vertices = SeiSettings::Rule::subdivide;
   for (const auto& c : cases) {
     Shape s = resolve_shape(c.shape, 100e-6);
     SurfaceGeometry g = make_surface_geometry(s, r_e);
@@ -76,5 +78,37 @@ TEST_CASE("SEI quadrature: default refinement within 2.5 % of a ten times finer 
       }
       CHECK(d.lubrication_radius_m == Approx(f.lubrication_radius_m).epsilon(0.03));
     }
+  }
+}
+
+TEST_CASE("SEI radial rules for faces and vertices against fine subdivision at random poses",
+          "[surface]") {
+  // Random orientations, directions from the bubble centre and gaps from 1 nm to 1 um: the
+  // exact rules (flat_face_rule.hpp) against subdividing faces and vertices ten times finer.
+  std::mt19937 rng(3);
+  std::normal_distribution<double> N;
+  std::uniform_real_distribution<double> U(0, 1);
+  SeiSettings fine;
+  fine.faces = fine.vertices = SeiSettings::Rule::subdivide;
+  fine.refine_fraction = 0.05;
+  fine.max_depth = 30;
+  for (const char* name : {"cube", "irregular-b", "irregular-e"}) {
+    Shape s = resolve_shape(name, 100e-6);
+    SurfaceGeometry g = make_surface_geometry(s, r_e);
+    double worst = 0;
+    for (int k = 0; k < 40; ++k) {
+      Eigen::Quaterniond q(N(rng), N(rng), N(rng), N(rng));
+      Eigen::Matrix3d R = q.normalized().toRotationMatrix();
+      Eigen::Vector3d dir = Eigen::Vector3d(N(rng), N(rng), N(rng)).normalized();
+      double h = std::pow(10, -9 + 3 * U(rng));
+      Eigen::Vector3d x = dir * (R_b + 150e-6);
+      for (int i = 0; i < 60; ++i) x -= dir * (rounded_hull_gap(g, R, x, R_b) - h);
+      SeiResult a = integrate_surface(g, table2_laws(), R, x, R_b), b = integrate_surface(g, table2_laws(), R, x, R_b, fine);
+      double scale = b.force[0].norm() + b.force[1].norm() + b.force[2].norm();
+      for (int l = 0; l < 3; ++l) worst = std::max(worst, relative_error(a.force[l], b.force[l], scale));
+      worst = std::max(worst, std::abs(a.lubrication_radius_m / b.lubrication_radius_m - 1));
+    }
+    INFO(name << ": worst relative difference " << worst);
+    CHECK(worst < 0.01);
   }
 }

@@ -37,6 +37,14 @@ struct FlatTriangle {
   Eigen::Vector3d a, b, c, n;  // corners and the outward unit normal (the frame of o)
 };
 
+// A sphere patch: the points centre + radius n for the unit normals n in the convex cone
+// spanned by `cone` (in order around it): a rounded vertex.
+struct SpherePatch {
+  Eigen::Vector3d centre;
+  double radius = 0;
+  std::vector<Eigen::Vector3d> cone;
+};
+
 // Appends the rule's nodes for the triangle facing the sphere (centre o, radius R_b) for
 // gaps from h_min, the triangle's smallest (that of its point closest to o), up to h_max;
 // `breaks` are gaps where the caller's kernels kink or end. The triangle must face the
@@ -44,5 +52,16 @@ struct FlatTriangle {
 void flat_triangle_nodes(const FlatTriangle& t, const Eigen::Vector3d& o, double R_b,
                          double h_min, double h_max, const std::vector<double>& breaks,
                          std::vector<GapNode>& out);
+
+// The same for a sphere patch, whose gap depends only on the polar angle psi of the normal
+// from the direction u0 towards o: r^2 = D^2 + r_e^2 - 2 r_e D cos psi, D = |o - centre|,
+// dA = (r_e / D) r dh dchi, w = (D cos psi - r_e) / r, m = ((r_e cos psi - D) u0 +
+// r_e sin psi e_chi) / r. Theta and V come from the cone's signed spherical fans (u0, c_i,
+// c_i+1): at polar angle psi a fan keeps the azimuths at least arccos(tan delta cot psi)
+// from its great circle's nearest point (delta that circle's distance from u0; the gnomonic
+// image of the flat rule's d / rho). Returns false (appending nothing) for a cone of fewer
+// than three normals.
+bool sphere_patch_nodes(const SpherePatch& s, const Eigen::Vector3d& o, double R_b, double h_max,
+                        const std::vector<double>& breaks, std::vector<GapNode>& out);
 
 }  // namespace bubbledem

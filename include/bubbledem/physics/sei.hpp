@@ -8,12 +8,12 @@
 // carries the force dF = P(h_s) (-n.m) dA m, h_s = max(h, cut-off): the disjoining pressure
 // times the element's area projected on the bubble's local tangent plane. Every dF points
 // through the bubble centre, so the torque about the centre of mass x is T = -x x F.
-// Elements are visited by adaptive subdivision of parametric triangles on the edge cylinders
-// and vertex spheres: a triangle is split in four while its gap varies by more than
-// refine_fraction of its smallest gap; a leaf integrates with the degree-2 rule (centroid
-// 3/4, corners 1/12 each). A face triangle whose gap varies within that is one such leaf;
-// any other is integrated exactly about the foot of the perpendicular from the bubble
-// centre, as one integral over the gap (flat_face_rule.hpp). Only triangles that may come
+// Flat faces and vertex spheres are integrated exactly about the axis from the bubble centre
+// (the perpendicular's foot on a face, the direction towards it on a vertex sphere), as one
+// integral over the gap (flat_face_rule.hpp); a face whose gap varies within the tolerance
+// is one degree-2 leaf instead (centroid 3/4, corners 1/12 each). Edge cylinders are
+// rectangles split while their gap varies by more than refine_fraction of its smallest gap
+// (degree-3 leaves). Only triangles that may come
 // within the force range h < h_range are visited (bounds: plane distance for faces,
 // distance from the bubble centre for edges and vertices, then |centroid - corner| within
 // a triangle).
@@ -39,10 +39,11 @@ struct SeiSettings {
   // the 1/h^3 pressures beyond it carry < (1/31)^2 = 0.1 % of a paraboloidal gap's force,
   // the double layer e^{-7} < 0.1 %.
   double range_gaps = 30, range_debye = 7;
-  // Flat faces: the exact reduction to one integral over the gap (flat_face_rule.hpp), or
-  // the adaptive subdivision every other patch gets (the tests' independent reference).
-  enum class FaceRule { radial, subdivide };
-  FaceRule faces = FaceRule::radial;
+  // Flat faces and vertex spheres: the exact reduction to one integral over the gap
+  // (flat_face_rule.hpp), or the adaptive subdivision the edges get (the tests' independent
+  // reference).
+  enum class Rule { radial, subdivide };
+  Rule faces = Rule::radial, vertices = Rule::radial;
 };
 
 struct SeiResult {
