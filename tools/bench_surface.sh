@@ -1,8 +1,11 @@
 #!/usr/bin/env bash
 # Benchmark (issue 6, item 5): the cost of one trajectory under film.model = "surface"
 # against the same trajectory under "paper", for the cube and the six irregular shapes,
-# released at x0 = 100 um (captured) and 250 um (passes after sliding on the film), theta =
-# 55.4 deg, adaptive steps. Each time is the best of three runs on one core.
+# released at x0 = 100 um (captured), 250 um and 500 um (grazing: the offsets a critical
+# search visits under "surface"; passes or captured after sliding on the film), theta =
+# 55.4 deg, adaptive steps. Each time is the best of three runs on one core; ratio is
+# surface/paper per trajectory, per_step per time step (the two models can end a release
+# differently: captured, or passing the bubble).
 #   tools/bench_surface.sh [build-dir]        (default: build)
 set -euo pipefail
 usage() { sed -n '2,6p' "$0" | sed 's/^# \{0,1\}//'; }
@@ -21,12 +24,12 @@ best_wall() {  # shape x0 film -> "wall_s steps"
   echo "$best $steps"
 }
 
-printf "%-12s %6s %10s %10s %10s %10s %8s\n" shape x0_um paper_s surface_s paper_steps surf_steps ratio
+printf "%-12s %6s %10s %10s %10s %10s %8s %9s\n" shape x0_um paper_s surface_s paper_steps surf_steps ratio per_step
 for shape in cube irregular-a irregular-b irregular-c irregular-d irregular-e irregular-f; do
-  for x0 in 100 250; do
+  for x0 in 100 250 500; do
     read -r wp np < <(best_wall "$shape" "$x0" paper)
     read -r ws ns < <(best_wall "$shape" "$x0" surface)
-    printf "%-12s %6s %10.3f %10.3f %10s %10s %8.1f\n" "$shape" "$x0" "$wp" "$ws" "$np" "$ns" \
-      "$(awk "BEGIN{print $ws / $wp}")"
+    printf "%-12s %6s %10.3f %10.3f %10s %10s %8.1f %9.1f\n" "$shape" "$x0" "$wp" "$ws" "$np" "$ns" \
+      "$(awk "BEGIN{print $ws / $wp}")" "$(awk "BEGIN{print ($ws / $ns) / ($wp / $np)}")"
   done
 done
