@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "bubbledem/geometry/closest_point.hpp"
-#include "bubbledem/physics/flat_face_rule.hpp"
+#include "bubbledem/physics/radial_rule.hpp"
 #include "bubbledem/physics/forces.hpp"
 #include "bubbledem/physics/plate_laws.hpp"
 

@@ -84,7 +84,7 @@ TEST_CASE("SEI quadrature: default refinement within 2.5 % of a ten times finer 
 TEST_CASE("SEI radial rules for faces and vertices against fine subdivision at random poses",
           "[surface]") {
   // Random orientations, directions from the bubble centre and gaps from 1 nm to 1 um: the
-  // exact rules (flat_face_rule.hpp) against subdividing faces and vertices ten times finer.
+  // exact rules (radial_rule.hpp) against subdividing faces and vertices ten times finer.
   std::mt19937 rng(3);
   std::normal_distribution<double> N;
   std::uniform_real_distribution<double> U(0, 1);

@@ -10,7 +10,7 @@
 // through the bubble centre, so the torque about the centre of mass x is T = -x x F.
 // Flat faces and vertex spheres are integrated exactly about the axis from the bubble centre
 // (the perpendicular's foot on a face, the direction towards it on a vertex sphere), as one
-// integral over the gap (flat_face_rule.hpp); a face whose gap varies within the tolerance
+// integral over the gap (radial_rule.hpp); a face whose gap varies within the tolerance
 // is one degree-2 leaf instead (centroid 3/4, corners 1/12 each). Edge cylinders are
 // rectangles split while their gap varies by more than refine_fraction of its smallest gap
 // (degree-3 leaves). Only triangles that may come
@@ -40,7 +40,7 @@ struct SeiSettings {
   // the double layer e^{-7} < 0.1 %.
   double range_gaps = 30, range_debye = 7;
   // Flat faces and vertex spheres: the exact reduction to one integral over the gap
-  // (flat_face_rule.hpp), or the adaptive subdivision the edges get (the tests' independent
+  // (radial_rule.hpp), or the adaptive subdivision the edges get (the tests' independent
   // reference).
   enum class Rule { radial, subdivide };
   Rule faces = Rule::radial, vertices = Rule::radial;

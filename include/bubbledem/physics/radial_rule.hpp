@@ -1,7 +1,9 @@
 #pragma once
-// A quadrature rule for integrals over a flat triangle facing a sphere (docs/surface_model.md,
-// section 3): the exact reduction of surface element integration over a face to one
-// integral over the gap.
+// Quadrature rules for patches whose gap to the bubble depends on one radius about an axis
+// (docs/surface_model.md, section 2): a flat triangle (the distance from the perpendicular's
+// foot) and a sphere patch, a rounded vertex (the polar angle from the direction to the
+// bubble centre). Both reduce surface element integration over the patch to one integral
+// over the gap. The flat triangle:
 //
 // Over a plane at distance D from the sphere centre o, a point at distance rho from the foot
 // F of the perpendicular from o is at r = sqrt(D^2 + rho^2) from o and at gap h = r - R_b;

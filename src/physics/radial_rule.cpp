@@ -1,4 +1,4 @@
-#include "bubbledem/physics/flat_face_rule.hpp"
+#include "bubbledem/physics/radial_rule.hpp"
 
 #include <algorithm>
 #include <array>

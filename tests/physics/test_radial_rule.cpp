@@ -1,13 +1,13 @@
-// The flat-face rule (flat_face_rule.hpp) against closed forms and a brute-force sum: a
-// disc's projected area and its 1/h^3 integral, a tilted triangle's solid angle (Van
-// Oosterom and Strackee), and the 1/h^3 force vector of triangles with the foot of the
-// perpendicular inside and outside them.
+// The radial rules (radial_rule.hpp) against closed forms and a brute-force sum: a disc's
+// projected area and its 1/h^3 integral, a tilted triangle's solid angle (Van Oosterom and
+// Strackee), the 1/h^3 force vector of triangles with the foot of the perpendicular inside
+// and outside them, and a sphere cap's solid angle and Derjaguin weight.
 #include <catch2/catch.hpp>
 #include <Eigen/Geometry>
 #include <cmath>
 #include <functional>
 
-#include "bubbledem/physics/flat_face_rule.hpp"
+#include "bubbledem/physics/radial_rule.hpp"
 
 using namespace bubbledem;
 using Eigen::Vector3d;
