@@ -42,6 +42,8 @@ class Integrator {
     out_.h_range_m = h_range_ = std::max(h_cube_, h_edl_);
     out_.h0_m = h0_;
     o_body_ = -R.transpose() * x;  // the bubble centre in the body frame
+    breaks_ = {laws.cutoff_m, h_cube_};  // where the kernels kink or end (the radial rules)
+    if (h_edl_ > 0) breaks_.push_back(h_edl_);
   }
 
   double h_range() const { return h_range_; }
@@ -144,14 +146,14 @@ class Integrator {
       return;
     }
     nodes_.clear();
-    flat_triangle_nodes(t, o_body_, R_b_, h_low, h_range_, breaks(), nodes_);
+    flat_triangle_nodes(t, o_body_, R_b_, h_low, h_range_, breaks_, nodes_);
     add_nodes();
   }
 
   // A vertex sphere by the same rule; false if it must be subdivided instead.
   bool sphere_patch(const SpherePatch& s) {
     nodes_.clear();
-    if (!sphere_patch_nodes(s, o_body_, R_b_, h_range_, breaks(), nodes_)) return false;
+    if (!sphere_patch_nodes(s, o_body_, R_b_, h_range_, breaks_, nodes_)) return false;
     add_nodes();
     return true;
   }
@@ -198,13 +200,6 @@ class Integrator {
   // layer's ~ 1/h^2 pressure inside the Debye length (less beyond it), so a relative error
   // growing as h/h0, resp. sqrt(h/h0), keeps the sum bounded: the tolerance grows as the
   // square root of that, (h/h0)^(1/2) without the double layer, (h/h0)^(1/4) with it.
-  // Where the kernels kink or end: the cut-off and their ranges.
-  std::vector<double> breaks() const {
-    std::vector<double> b = {laws_.cutoff_m, h_cube_};
-    if (h_edl_ > 0) b.push_back(h_edl_);
-    return b;
-  }
-
   double tolerance(double h_lo) const {
     double h = std::max(h_lo, laws_.cutoff_m), ratio = std::max(h / h0_, 1.0);
     return s_.refine_fraction * h * (h < h_edl_ ? std::sqrt(std::sqrt(ratio)) : std::sqrt(ratio));
@@ -297,6 +292,7 @@ class Integrator {
   Vector3d face_s3_ = Vector3d::Zero(), face_sEc_ = Vector3d::Zero(), face_sEs_ = Vector3d::Zero();
   double l3_ = 0;
   std::vector<GapNode> nodes_;
+  std::vector<double> breaks_;
   SeiResult out_;
 };
 
