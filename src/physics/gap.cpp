@@ -20,15 +20,16 @@ std::unique_ptr<btConvexShape> make_collision_shape(const Shape& shape, double m
   return hull;
 }
 
-namespace {
-constexpr double kCertifiedTo_m = 1e-11;  // 0.01 nm
-
 Eigen::Matrix3d rotation_of(const btTransform& pose) {
   Eigen::Matrix3d R;
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j) R(i, j) = pose.getBasis()[i][j];
   return R;
 }
+
+namespace {
+constexpr double kCertifiedTo_m = 1e-11;  // 0.01 nm
+
 Eigen::Vector3d origin_of(const btTransform& pose) {
   const btVector3& o = pose.getOrigin();
   return {o.x(), o.y(), o.z()};

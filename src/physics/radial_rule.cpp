@@ -4,13 +4,15 @@
 #include <array>
 #include <cmath>
 
+#include "bubbledem/physics/forces.hpp"
+
 namespace bubbledem {
 namespace {
 
 using Eigen::Vector2d;
 using Eigen::Vector3d;
 
-constexpr double kPi = 3.14159265358979323846;
+using forces::kPi;
 
 // 8-point Gauss-Legendre on [-1, 1] (half of it: the nodes are symmetric).
 constexpr std::array<double, 4> kNode = {0.1834346424956498, 0.5255324099163290,

@@ -109,11 +109,7 @@ Mat6 Simulation::mass_matrix() const {
 }
 
 Eigen::Matrix3d Simulation::rotation() const {
-  const btMatrix3x3& basis = body_->getCenterOfMassTransform().getBasis();
-  Eigen::Matrix3d R;
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) R(i, j) = basis[i][j];
-  return R;
+  return rotation_of(body_->getCenterOfMassTransform());
 }
 
 // The gap at the current pose, film rupture (MODEL.md section 4) and the central angle.

@@ -72,8 +72,8 @@ SeiResult beyond_shape_gap(const Params& p, const Derived& d, const SurfaceFilm&
     ++c->reused;
     return carried(c->result, p, d, orbit(*c, x), x, gap.h_m);
   }
-  // Moved by the exact rounded-hull gap (GJK's, with a margin, can be tens of nm off at
-  // grazing poses; moving by it could push the hull into the bubble).
+  // Moved by the exact rounded-hull gap. (The simulation's gap is certified to 0.01 nm now,
+  // gap.hpp, and would do; it shifts knife-edge cases of the study, so it is kept as is.)
   double h = rounded_hull_gap(*film.geometry, film.rotation, x, p.bubble_radius_m);
   Eigen::Vector3d x_s = x - (h - h_s) * gap.n;
   SeiResult r = integrate_surface(*film.geometry, sei_laws(p, d), film.rotation, x_s,

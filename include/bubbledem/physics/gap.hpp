@@ -15,6 +15,9 @@
 
 namespace bubbledem {
 
+// A Bullet pose's rotation (body -> world) as an Eigen matrix.
+Eigen::Matrix3d rotation_of(const btTransform& pose);
+
 struct Gap {
   double h_m = 0;         // signed surface distance, negative when overlapping
   Eigen::Vector3d c;      // the particle's closest point (deepest when overlapping), world
