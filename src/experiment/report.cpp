@@ -66,11 +66,9 @@ struct Table {
 // With further axes (film.model, ...), which of their values the comparisons use.
 std::string compared_values(const Study& s) {
   std::string v;
-  for (size_t a = 1; a < s.axes.size(); ++a) {
-    const AxisDefinition& d = s.axes[a].def;
-    if (d.column == "theta_deg" || d.column == "posture") continue;
-    v += fmt::format("{}{} = {}", v.empty() ? "" : ", ", d.config_key, s.axes[a].labels.front());
-  }
+  for (size_t a = 0; a < s.axes.size(); ++a)
+    if (s.is_further(a))
+      v += fmt::format("{}{} = {}", v.empty() ? "" : ", ", s.axes[a].def.config_key, s.axes[a].labels.front());
   if (v.empty()) return "";
   return "The sections that compare with the paper use " + v +
          " (the first value of each further axis); the results table has every value.\n\n";
@@ -101,14 +99,8 @@ std::string group_name(const Study& s, const Group& g) {
 // Compared with the paper: the groups at the first value of every further axis.
 std::vector<Group> paper_groups(const Study& s, const std::vector<Group>& groups) {
   std::vector<Group> out;
-  for (const auto& g : groups) {
-    bool first = true;
-    for (size_t a = 1; a < s.axes.size(); ++a) {
-      const std::string& c = s.axes[a].def.column;
-      if (c != "theta_deg" && c != "posture" && g.labels[a] != s.axes[a].labels.front()) first = false;
-    }
-    if (first) out.push_back(g);
-  }
+  for (const auto& g : groups)
+    if (s.at_first_values(g.labels)) out.push_back(g);
   return out;
 }
 
@@ -260,11 +252,10 @@ std::string critical_analogue(const Study& s, const std::vector<Case>& cases,
   for (const auto& c : cases) {
     if (c.labels[0] != f.shape || std::abs(c.params.contact_angle_rad * 180 / 3.14159265358979323846 - 55.4) > 1e-9)
       continue;
-    bool first = true;
-    for (size_t a = 1; a < s.axes.size(); ++a)
-      if (s.axes[a].def.column != "theta_deg" && !c.labels[a].empty() && c.labels[a] != s.axes[a].labels.front())
-        first = false;
-    if (!first) continue;
+    size_t posture = s.axis_index("posture");
+    bool first_posture = posture >= s.axes.size() || c.labels[posture].empty() ||
+                         c.labels[posture] == s.axes[posture].labels.front();
+    if (!first_posture || !s.at_first_values(c.labels)) continue;
     const nlohmann::json& r = records[c.index];
     Table t;
     t.row("collision angle φ (°): paper's run vs our φ_c", f.phi_deg, num(r, "critical_angle_deg"));
@@ -338,7 +329,7 @@ std::string trend_line(const Lookup& L, double th, const Get& f) {
   std::vector<double> sph, val;
   for (const auto& g : L.groups)
     if (std::abs(g.theta_deg - th) < 1e-6) sph.push_back(L.s.shapes[g.shape].sphericity()), val.push_back(f(g));
-  if (sph.size() < 3) return fmt::format("  - θ = {}°: too few shapes\n", th);
+  if (sph.size() < 3) return "too few shapes";
   return fmt::format("{:+.2f}", spearman(sph, val));
 }
 

@@ -54,12 +54,6 @@ double paper_effect(int quantity, int theta_index) {
                          : paper::kTauSphereMinusIrregular[theta_index];
 }
 
-// Another further axis than `axis` (not shape, angle or posture).
-bool other_further(const Study& s, size_t a, size_t axis) {
-  const std::string& c = s.axes[a].def.column;
-  return a != axis && a != 0 && c != "theta_deg" && c != "posture";
-}
-
 struct Models {
   const Study& s;
   const std::vector<Group>& groups;
@@ -68,11 +62,7 @@ struct Models {
   // At this axis value ("" where the axis does not apply: the sphere), and at the first
   // value of every other further axis.
   bool at(const std::vector<std::string>& labels, const std::string& value) const {
-    if (labels[axis] != value && !labels[axis].empty()) return false;
-    for (size_t a = 1; a < s.axes.size(); ++a)
-      if (other_further(s, a, axis) && !labels[a].empty() && labels[a] != s.axes[a].labels.front())
-        return false;
-    return true;
+    return (labels[axis] == value || labels[axis].empty()) && s.at_first_values(labels, axis);
   }
   const Group* find(const std::string& value, const std::string& shape, double theta) const {
     for (const auto& g : groups)

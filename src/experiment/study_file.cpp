@@ -263,6 +263,18 @@ size_t Study::axis_index(const std::string& column) const {
   return axes.size();
 }
 
+bool Study::is_further(size_t axis) const {
+  const std::string& c = axes[axis].def.column;
+  return axis > 0 && c != "theta_deg" && c != "posture";
+}
+
+bool Study::at_first_values(const std::vector<std::string>& labels, size_t except) const {
+  for (size_t a = 0; a < axes.size(); ++a)
+    if (a != except && is_further(a) && !labels[a].empty() && labels[a] != axes[a].labels.front())
+      return false;
+  return true;
+}
+
 int Study::shape_index(const std::string& label) const {
   const auto& l = axes[0].labels;
   auto it = std::find(l.begin(), l.end(), label);

@@ -54,6 +54,12 @@ struct Study {
   std::string hash;           // of the resolved study: a journal from another study is refused
   int shape_index(const std::string& label) const;  // -1 if not in the study
   size_t axis_index(const std::string& column) const;  // axes.size() if absent
+  // A further axis: neither the shapes, theta_deg nor the postures (film_models, ...).
+  bool is_further(size_t axis) const;
+  // At the first value of every further axis but `except`; labels per axis, where "" (the
+  // axis does not apply, e.g. edge radii for the sphere) counts as any value.
+  bool at_first_values(const std::vector<std::string>& labels,
+                       size_t except = static_cast<size_t>(-1)) const;
 };
 
 // Reads and checks everything (keys, shapes, angles, postures, chemistry) before anything is
