@@ -186,6 +186,9 @@ TEST_CASE("study: an edge_radii_um axis gives a column and a side-by-side sectio
   CHECK_THAT(report, Contains("use shape.edge_radius_um = 1"));  // the comparisons' value
   CHECK_THAT(report, Contains("plots/figure11_critical_angle_re4um.png"));  // tools/plot.py's names
   CHECK_THAT(report, Contains("plots/figure_edge_radius.png"));
+  // The sphere (no edge radius) enters the comparisons with the paper.
+  CHECK_THAT(report, Contains("| τ_c of the sphere at 55.4° (ms) | 136.0 | "));
+  CHECK_THAT(report, !Contains("| τ_c of the sphere at 55.4° (ms) | 136.0 | n/a"));
   // The sphere has no edges: one case, whatever the axis holds (3 cases in all).
   CHECK_THAT(r.output, Contains("3 cases"));
 }
