@@ -150,6 +150,13 @@ class Integrator {
     add_nodes();
   }
 
+  // An edge cylinder by the same rule.
+  void cylinder_patch(const CylinderPatch& c) {
+    nodes_.clear();
+    cylinder_patch_nodes(c, o_body_, R_b_, h_range_, breaks_, nodes_);
+    add_nodes();
+  }
+
   // A vertex sphere by the same rule; false if it must be subdivided instead.
   bool sphere_patch(const SpherePatch& s) {
     nodes_.clear();
@@ -181,15 +188,16 @@ class Integrator {
     s3_ += R_ * face_s3_;  // the rules' sums are in the body frame
     sEc_ += R_ * face_sEc_;
     sEs_ += R_ * face_sEs_;
-    // van der Waals and hydrophobic pressures are -A/(6 pi h^3) and -K/(6 pi h^3).
-    if (laws_.van_der_waals) out_.force[0] = (-laws_.A_J / (6 * kPi)) * s3_;
+    // van der Waals and hydrophobic pressures are -A/(6 pi h^3) and -K/(6 pi h^3); their sum
+    // and the lubrication weight get a paraboloidal gap's tail beyond h_cube (sei.hpp).
+    double tail = h0_ / h_cube_, restore = 1 / (1 - tail * tail);
+    if (laws_.van_der_waals) out_.force[0] = (-restore * laws_.A_J / (6 * kPi)) * s3_;
     out_.double_layer_terms = {sEc_, sEs_};
     out_.force[1] = sEc_ + sEs_;
-    if (laws_.hydrophobic) out_.force[2] = (-laws_.K_J / (6 * kPi)) * s3_;
+    if (laws_.hydrophobic) out_.force[2] = (-restore * laws_.K_J / (6 * kPi)) * s3_;
     Vector3d total = out_.force[0] + out_.force[1] + out_.force[2];
     out_.torque = -x_.cross(total);  // every element force passes through the bubble centre
-    double tail = h0_ / h_cube_;
-    out_.lubrication_radius_m = l3_ * h0_ * h0_ / (kPi * (1 - tail * tail));
+    out_.lubrication_radius_m = restore * l3_ * h0_ * h0_ / kPi;
     return out_;
   }
 
@@ -402,7 +410,8 @@ EdgeWindow edge_window(const Vector3d& o, const Vector3d& a, const Vector3d& ev,
 // Each edge's window is cut into pieces about 8 times as long as its arc r_e Phi is wide
 // (Phi taken as at least 1 rad), so that pieces far out of range are skipped whole; the
 // rectangles' directional splitting does the rest.
-void integrate_edges(Integrator& in, const SurfaceGeometry& g, double R_b) {
+void integrate_edges(Integrator& in, const SurfaceGeometry& g, double R_b,
+                     SeiSettings::Rule rule) {
   const Vector3d& o = in.bubble_centre_body();
   double r_e = g.edge_radius_m;
   for (const auto& e : g.edges) {
@@ -410,6 +419,12 @@ void integrate_edges(Integrator& in, const SurfaceGeometry& g, double R_b) {
     double L = ev.norm();
     Vector3d b = (e.n2 - e.n1.dot(e.n2) * e.n1).normalized();
     double phi = std::atan2(e.n2.dot(b), e.n2.dot(e.n1));
+    if (rule == SeiSettings::Rule::radial) {
+      double t = std::clamp((o - e.a).dot(ev) / (L * L), 0.0, 1.0);
+      if ((e.a + t * ev - o).norm() - r_e - R_b <= in.h_range())
+        in.cylinder_patch({e.a, ev / L, e.n1, b, L, r_e, phi});
+      continue;
+    }
     EdgeWindow w = edge_window(o, e.a, ev, e.n1, b, phi, r_e, R_b + in.h_range());
     if (w.empty) continue;
     EdgePatch patch{e.a, ev, e.n1, b, r_e, L * r_e};
@@ -472,7 +487,7 @@ SeiResult integrate_surface(const SurfaceGeometry& g, const SeiLaws& laws,
   Integrator in(laws, rotation, x, bubble_radius_m, h_min_m, settings);
   integrate_faces(in, g, bubble_radius_m, settings.faces);
   if (g.edge_radius_m > 0) {
-    integrate_edges(in, g, bubble_radius_m);
+    integrate_edges(in, g, bubble_radius_m, settings.edges);
     integrate_vertices(in, g, bubble_radius_m, settings.vertices);
   }
   return in.finish();

@@ -71,8 +71,9 @@ TEST_CASE("flat-face rule: a disc cut from a large face by the range, in closed 
   const double h_f = 5e-9, h_max = 150e-9, D = R_b + h_f;
   FlatTriangle t = triangle(h_f, {-60e-6, -50e-6, 0}, {70e-6, -40e-6, 0}, {-5e-6, 80e-6, 0});
   Sums one = rule(t, h_f, h_max, [](double) { return 1.0; });
-  CHECK(one.scalar == Approx(2 * kPi * D * (h_max - h_f)).epsilon(1e-9));
-  CHECK(one.vector.z() == Approx(2 * kPi * D * D * std::log((R_b + h_max) / D)).epsilon(1e-9));
+  // (The panels are in ln h, so even k = 1 is not a polynomial in the rule's variable: 1e-7.)
+  CHECK(one.scalar == Approx(2 * kPi * D * (h_max - h_f)).epsilon(1e-6));
+  CHECK(one.vector.z() == Approx(2 * kPi * D * D * std::log((R_b + h_max) / D)).epsilon(1e-6));
   CHECK(one.vector.head<2>().norm() < 1e-9 * std::abs(one.vector.z()));
   Sums cube = rule(t, h_f, h_max, inverse_cube);
   CHECK(cube.scalar == Approx(kPi * D * (1 / (h_f * h_f) - 1 / (h_max * h_max))).epsilon(1e-5));
@@ -149,4 +150,96 @@ TEST_CASE("sphere-patch rule: the cap within range, its solid angle and its 1/h^
   CHECK(weight3 == Approx(kPi * R_star * (1 / (h_v * h_v) - 1 / (h_max * h_max))).epsilon(0.02));
   CHECK(force.z() == Approx(weight3).epsilon(1e-3));  // m ~ +z over the small cap
   CHECK(force.head<2>().norm() < 1e-9 * std::abs(force.z()));
+}
+
+namespace {
+// A cylinder patch's sums by its rule, and by brute force: the midpoint rule on an n_s x
+// n_phi grid in (s, phi), dA = r_e ds dphi, w = max(0, -n.m).
+Sums cylinder_rule(const CylinderPatch& c, double h_max, const std::function<double(double)>& k) {
+  std::vector<GapNode> nodes;
+  cylinder_patch_nodes(c, Vector3d::Zero(), R_b, h_max, {}, nodes);
+  Sums s;
+  for (const auto& n : nodes) {
+    s.scalar += k(n.h_m) * n.scalar_m2;
+    s.vector += k(n.h_m) * n.vector_m2;
+  }
+  return s;
+}
+
+Sums cylinder_brute(const CylinderPatch& c, int n_s, int n_phi, double h_max,
+                    const std::function<double(double)>& k) {
+  Sums s;
+  const double ds = c.length / n_s, dphi = c.angle / n_phi, dA = c.radius * ds * dphi;
+  for (int j = 0; j < n_phi; ++j) {
+    double phi = (j + 0.5) * dphi;
+    Vector3d n = std::cos(phi) * c.n1 + std::sin(phi) * c.b;
+    for (int i = 0; i < n_s; ++i) {
+      Vector3d p = c.a + (i + 0.5) * ds * c.e + c.radius * n;
+      double r = p.norm(), h = r - R_b, w = -n.dot(p / r);
+      if (w <= 0 || h > h_max) continue;
+      s.scalar += k(h) * w * dA;
+      s.vector += k(h) * w * dA * (p / r);
+    }
+  }
+  return s;
+}
+
+// An edge of length L whose axis passes r_e + h_axis above the bubble's top (its gap there
+// h_axis), turned by `tilt` about the y axis through that point (negative: rising along the
+// edge), its start `offset` - L/2 before that point; its normals from -z turned by -/+
+// half_angle about the axis, and then by `roll`.
+CylinderPatch edge(double r_e, double h_axis, double L, double tilt, double half_angle,
+                   double roll = 0, double offset = 0) {
+  Eigen::Matrix3d T = Eigen::AngleAxisd(tilt, Vector3d::UnitY()).toRotationMatrix();
+  Vector3d e = T * Vector3d::UnitX(), centre(0, 0, R_b + h_axis + r_e);
+  Eigen::Matrix3d turn = Eigen::AngleAxisd(roll - half_angle, e).toRotationMatrix();
+  Vector3d n1 = turn * (T * Vector3d(0, 0, -1));
+  Vector3d b = e.cross(n1);
+  return {centre + (offset - 0.5 * L) * e, e, n1, b, L, r_e, 2 * half_angle};
+}
+}  // namespace
+
+TEST_CASE("cylinder-patch rule: a long edge parallel to the bubble is Derjaguin's elliptic gap",
+          "[surface]") {
+  // The gap near the edge's nearest line is h0 + x^2 / 2R_x + y^2 / 2R_y with R_x = r_e R_b /
+  // (r_e + R_b) across it and R_y = R_b along it, so the integral of w / h^3 dA is
+  // pi sqrt(R_x R_y) (h0^-2 - h_max^-2) to O(h / r_e), and the force points along +z.
+  const double r_e = 2e-6, h0 = 10e-9, h_max = 300e-9;
+  CylinderPatch c = edge(r_e, h0, 200e-6, 0, 1.2);
+  Sums s = cylinder_rule(c, h_max, inverse_cube);
+  double Rx = r_e * R_b / (r_e + R_b), Ry = R_b;
+  CHECK(s.scalar == Approx(kPi * std::sqrt(Rx * Ry) * (1 / (h0 * h0) - 1 / (h_max * h_max))).epsilon(0.02));
+  CHECK(s.vector.z() == Approx(s.scalar).epsilon(1e-3));
+  CHECK(s.vector.head<2>().norm() < 1e-6 * s.vector.norm());
+}
+
+TEST_CASE("cylinder-patch rule: 1/h^3 and 1/r^2 sums against brute force", "[surface]") {
+  // Edges parallel, tilted (the foot of the bubble centre on the axis beyond the edge's end:
+  // circles wider than the facing strip in the rule's plane), rolled so that a face normal
+  // clips the patch, and offset along their axis.
+  struct Case {
+    const char* what;
+    CylinderPatch c;
+    double h_max;
+  };
+  const double r_e = 2e-6;
+  const Case cases[] = {
+      {"parallel, 20 nm", edge(r_e, 20e-9, 60e-6, 0, 0.8), 600e-9},
+      {"parallel, rolled past a face normal", edge(r_e, 20e-9, 60e-6, 0, 0.6, 0.9), 600e-9},
+      {"parallel, one end in range", edge(r_e, 20e-9, 60e-6, 0, 0.8, 0, 29e-6), 600e-9},
+      {"rising 0.01 rad", edge(r_e, 20e-9, 60e-6, -0.01, 0.8, 0.1, 29e-6), 1e-6},
+      {"rising 0.3 rad, r_e 0.5 um", edge(0.5e-6, 30e-9, 40e-6, -0.3, 1.0, -0.2, 20e-6), 1e-6},
+  };
+  for (const auto& c : cases) {
+    INFO(c.what);
+    for (auto [name, k] : {std::pair<const char*, std::function<double(double)>>{"1/h^3", inverse_cube},
+                           {"1/r^2", [](double h) { return 1 / ((R_b + h) * (R_b + h)); }}}) {
+      INFO(name);
+      Sums r = cylinder_rule(c.c, c.h_max, k);
+      Sums b = cylinder_brute(c.c, 3000, 1000, c.h_max, k);
+      REQUIRE(b.scalar > 0);
+      CHECK(r.scalar == Approx(b.scalar).epsilon(2e-3));
+      CHECK((r.vector - b.vector).norm() < 2e-3 * b.vector.norm());
+    }
+  }
 }

@@ -56,7 +56,7 @@ TEST_CASE("SEI quadrature: default refinement within 2.5 % of a ten times finer 
   fine.refine_fraction = 0.05;
   fine.max_depth = 30;
   // An independent check of the radial rules for faces and vertices:
-  fine.faces = fine.vertices = SeiSettings::Rule::subdivide;
+  fine.faces = fine.edges = fine.vertices = SeiSettings::Rule::subdivide;
   for (const auto& c : cases) {
     Shape s = resolve_shape(c.shape, 100e-6);
     SurfaceGeometry g = make_surface_geometry(s, r_e);
@@ -89,7 +89,7 @@ TEST_CASE("SEI radial rules for faces and vertices against fine subdivision at r
   std::normal_distribution<double> N;
   std::uniform_real_distribution<double> U(0, 1);
   SeiSettings fine;
-  fine.faces = fine.vertices = SeiSettings::Rule::subdivide;
+  fine.faces = fine.edges = fine.vertices = SeiSettings::Rule::subdivide;
   fine.refine_fraction = 0.05;
   fine.max_depth = 30;
   for (const char* name : {"cube", "irregular-b", "irregular-e"}) {

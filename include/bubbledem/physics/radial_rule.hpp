@@ -19,10 +19,10 @@
 //
 // The gap integral runs from the triangle's smallest gap to its largest (or the kernel's
 // range), in panels that end at every kink of Theta (the gaps of the fans' lines and of the
-// corners), at the caller's breaks (cut-off, ranges) and at doublings of the gap (the
-// kernels go as powers of h); each panel has Gauss-Legendre points in the variable t with
-// h = h_a + (h_b - h_a)(1 - cos pi t) / 2, which absorbs Theta's square-root kinks at the
-// ends.
+// corners), at the caller's breaks (cut-off, ranges) and at every factor 8 of the gap (the
+// kernels go as powers of h); each panel has 8 Gauss-Legendre points in the variable u with
+// ln h = ln h_a + ln(h_b / h_a)(1 - cos pi u) / 2 (in h itself where h_a <= 0): in ln h the
+// powers of h are smooth, and the cosine absorbs Theta's square-root kinks at the ends.
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <vector>
@@ -65,5 +65,32 @@ void flat_triangle_nodes(const FlatTriangle& t, const Eigen::Vector3d& o, double
 // than three normals.
 bool sphere_patch_nodes(const SpherePatch& s, const Eigen::Vector3d& o, double R_b, double h_max,
                         const std::vector<double>& breaks, std::vector<GapNode>& out);
+
+// A cylinder patch: the points a + s e + radius n(phi), s in [0, length], with the normal
+// n(phi) = cos phi n1 + sin phi b turning from n1 (phi = 0) to n2 (phi = angle < pi): a
+// rounded edge. e, n1 and b are orthonormal.
+struct CylinderPatch {
+  Eigen::Vector3d a, e, n1, b;
+  double length = 0, radius = 0, angle = 0;
+};
+
+// The same for a cylinder patch. With sigma the position along the axis from the foot of o
+// on it, q the axis's distance from o and psi the normal's angle from the direction u0
+// towards o, r^2 = sigma^2 + (q - r_e)^2 + eta^2, eta = 2 sqrt(r_e q) sin(psi / 2): in the
+// plane (sigma, eta) the gap depends on the radius alone, and the patch is a rectangle
+// (sigma between the edge's ends, psi between the normals' and the facing limit
+// cos psi = r_e / q). With dA = r_e dsigma dpsi = sqrt(r_e / q) dsigma deta / cos(psi / 2)
+// and, in polar coordinates (rho, chi) there, rho drho = r dh:
+//   integral of k w dA   = integral dh k(h) integral dchi G(eta),
+//   integral of k w m dA = integral dh (k(h) / r) integral dchi G(eta) (sigma e +
+//                          (r_e cos psi - q) u0 + r_e sin psi v0),
+// G = sqrt(r_e / q) (q cos psi - r_e) / cos(psi / 2), cos psi = 1 - eta^2 / (2 r_e q),
+// over the rectangle's arcs at radius rho (its signed fans, as for the flat triangle). G is
+// a series in x = eta^2 / (4 r_e q) < 1/2 (that of (1 - x)^(-1/2)), and the arcs' integrals
+// of sin^2k chi follow in closed form from their ends; where that recurrence would lose
+// precision (circles much wider than the facing strip) the arcs get Gauss-Legendre points.
+void cylinder_patch_nodes(const CylinderPatch& c, const Eigen::Vector3d& o, double R_b,
+                          double h_max, const std::vector<double>& breaks,
+                          std::vector<GapNode>& out);
 
 }  // namespace bubbledem

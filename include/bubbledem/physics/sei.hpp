@@ -35,15 +35,16 @@ struct SeiLaws {
 struct SeiSettings {
   double refine_fraction = 0.5;  // split while (h_max - h_min) > this * h_min
   int max_depth = 20;
-  // Force range: h < h0 + max(range_gaps h0, range_debye / kappa) with h0 the smallest gap:
-  // the 1/h^3 pressures beyond it carry < (1/31)^2 = 0.1 % of a paraboloidal gap's force,
-  // the double layer e^{-7} < 0.1 %.
-  double range_gaps = 30, range_debye = 7;
-  // Flat faces and vertex spheres: the exact reduction to one integral over the gap
-  // (radial_rule.hpp), or the adaptive subdivision the edges get (the tests' independent
-  // reference).
+  // Force range: h < h0 + max(range_gaps h0, range_debye / kappa) with h0 the smallest gap.
+  // The 1/h^3 pressures beyond h_c = (1 + range_gaps) h0 carry (h0/h_c)^2 = 0.23 % of a
+  // paraboloidal gap's force: the van der Waals and hydrophobic sums are divided by
+  // 1 - (h0/h_c)^2, which restores that tail exactly for a paraboloid (as for the
+  // lubrication radius); the double layer beyond carries e^{-7} < 0.1 %.
+  double range_gaps = 20, range_debye = 7;
+  // Flat faces, edge cylinders and vertex spheres: the exact reduction to one integral over
+  // the gap (radial_rule.hpp), or adaptive subdivision (the tests' independent reference).
   enum class Rule { radial, subdivide };
-  Rule faces = Rule::radial, vertices = Rule::radial;
+  Rule faces = Rule::radial, edges = Rule::radial, vertices = Rule::radial;
 };
 
 struct SeiResult {
