@@ -419,9 +419,9 @@ void integrate_edges(Integrator& in, const SurfaceGeometry& g, double R_b,
     double L = ev.norm();
     Vector3d b = (e.n2 - e.n1.dot(e.n2) * e.n1).normalized();
     double phi = std::atan2(e.n2.dot(b), e.n2.dot(e.n1));
-    if (rule == SeiSettings::Rule::radial) {
-      double t = std::clamp((o - e.a).dot(ev) / (L * L), 0.0, 1.0);
-      if ((e.a + t * ev - o).norm() - r_e - R_b <= in.h_range())
+    double t_foot = (o - e.a).dot(ev) / (L * L);
+    if (rule == SeiSettings::Rule::radial && t_foot >= 0 && t_foot <= 1) {
+      if ((e.a + t_foot * ev - o).norm() - r_e - R_b <= in.h_range())
         in.cylinder_patch({e.a, ev / L, e.n1, b, L, r_e, phi});
       continue;
     }

@@ -8,15 +8,15 @@
 // carries the force dF = P(h_s) (-n.m) dA m, h_s = max(h, cut-off): the disjoining pressure
 // times the element's area projected on the bubble's local tangent plane. Every dF points
 // through the bubble centre, so the torque about the centre of mass x is T = -x x F.
-// Flat faces and vertex spheres are integrated exactly about the axis from the bubble centre
-// (the perpendicular's foot on a face, the direction towards it on a vertex sphere), as one
-// integral over the gap (radial_rule.hpp); a face whose gap varies within the tolerance
-// is one degree-2 leaf instead (centroid 3/4, corners 1/12 each). Edge cylinders are
-// rectangles split while their gap varies by more than refine_fraction of its smallest gap
-// (degree-3 leaves). Only triangles that may come
-// within the force range h < h_range are visited (bounds: plane distance for faces,
-// distance from the bubble centre for edges and vertices, then |centroid - corner| within
-// a triangle).
+// Flat faces, edge cylinders and vertex spheres are integrated exactly about the axis from
+// the bubble centre (the perpendicular's foot on a face, the foot on the edge's axis, the
+// direction towards it on a vertex sphere), as one integral over the gap (radial_rule.hpp);
+// a face whose gap varies within the tolerance is one degree-2 leaf instead (centroid 3/4,
+// corners 1/12 each). Only patches that may come within the force range h < h_range are
+// visited (bounds: plane distance for faces, distance from the bubble centre for edges and
+// vertices). Rule::subdivide instead splits faces and vertex cones in triangles and edge
+// cylinders in rectangles while their gap varies by more than refine_fraction of its
+// smallest gap (the tests' independent reference).
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <array>
