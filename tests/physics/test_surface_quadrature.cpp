@@ -1,6 +1,6 @@
 // The SEI quadrature's own accuracy: the default settings against a ten times finer
-// refinement (refine_fraction 0.05, faces and vertices subdivided like the edges rather than
-// by the radial rules), forces within 2.5 % of the surface forces' size and
+// refinement (refine_fraction 0.05, faces, edges and vertices subdivided rather than
+// integrated by the radial rules), forces within 2.5 % of the surface forces' size and
 // the lubrication radius within 3 %, on the cube with an edge, a vertex and a face towards the bubble and on an
 // irregular fragment in a few orientations, at gaps through the film stage.
 #include <catch2/catch.hpp>
@@ -55,7 +55,7 @@ TEST_CASE("SEI quadrature: default refinement within 2.5 % of a ten times finer 
   SeiSettings fine;
   fine.refine_fraction = 0.05;
   fine.max_depth = 30;
-  // An independent check of the radial rules for faces and vertices:
+  // An independent check of the radial rules for faces, edges and vertices:
   fine.faces = fine.edges = fine.vertices = SeiSettings::Rule::subdivide;
   for (const auto& c : cases) {
     Shape s = resolve_shape(c.shape, 100e-6);
@@ -81,34 +81,64 @@ TEST_CASE("SEI quadrature: default refinement within 2.5 % of a ten times finer 
   }
 }
 
-TEST_CASE("SEI radial rules for faces and vertices against fine subdivision at random poses",
-          "[surface]") {
-  // Random orientations, directions from the bubble centre and gaps from 1 nm to 1 um: the
-  // exact rules (radial_rule.hpp) against subdividing faces and vertices ten times finer.
-  std::mt19937 rng(3);
+namespace {
+// The default settings against `other` at random orientations, directions from the bubble
+// centre and gaps from 1 nm to 1 um: the largest difference of each law's force (against
+// the size of all three) and of the lubrication radius.
+struct Difference {
+  double force = 0, radius = 0;
+};
+Difference worst_difference(const char* name, const SeiSettings& other, unsigned seed) {
+  std::mt19937 rng(seed);
   std::normal_distribution<double> N;
   std::uniform_real_distribution<double> U(0, 1);
+  Shape s = resolve_shape(name, 100e-6);
+  SurfaceGeometry g = make_surface_geometry(s, r_e);
+  Difference worst;
+  for (int k = 0; k < 40; ++k) {
+    Eigen::Quaterniond q(N(rng), N(rng), N(rng), N(rng));
+    Eigen::Matrix3d R = q.normalized().toRotationMatrix();
+    Eigen::Vector3d dir = Eigen::Vector3d(N(rng), N(rng), N(rng)).normalized();
+    double h = std::pow(10, -9 + 3 * U(rng));
+    Eigen::Vector3d x = dir * (R_b + 150e-6);
+    for (int i = 0; i < 60; ++i) x -= dir * (rounded_hull_gap(g, R, x, R_b) - h);
+    SeiResult a = integrate_surface(g, table2_laws(), R, x, R_b), b = integrate_surface(g, table2_laws(), R, x, R_b, other);
+    double scale = b.force[0].norm() + b.force[1].norm() + b.force[2].norm();
+    for (int l = 0; l < 3; ++l) worst.force = std::max(worst.force, relative_error(a.force[l], b.force[l], scale));
+    worst.radius = std::max(worst.radius, std::abs(a.lubrication_radius_m / b.lubrication_radius_m - 1));
+  }
+  return worst;
+}
+}  // namespace
+
+TEST_CASE("SEI radial rules for faces, edges and vertices against fine subdivision at random poses",
+          "[surface]") {
+  // The exact rules (radial_rule.hpp) against subdividing faces, edges and vertices ten
+  // times finer.
   SeiSettings fine;
   fine.faces = fine.edges = fine.vertices = SeiSettings::Rule::subdivide;
   fine.refine_fraction = 0.05;
   fine.max_depth = 30;
   for (const char* name : {"cube", "irregular-b", "irregular-e"}) {
-    Shape s = resolve_shape(name, 100e-6);
-    SurfaceGeometry g = make_surface_geometry(s, r_e);
-    double worst = 0;
-    for (int k = 0; k < 40; ++k) {
-      Eigen::Quaterniond q(N(rng), N(rng), N(rng), N(rng));
-      Eigen::Matrix3d R = q.normalized().toRotationMatrix();
-      Eigen::Vector3d dir = Eigen::Vector3d(N(rng), N(rng), N(rng)).normalized();
-      double h = std::pow(10, -9 + 3 * U(rng));
-      Eigen::Vector3d x = dir * (R_b + 150e-6);
-      for (int i = 0; i < 60; ++i) x -= dir * (rounded_hull_gap(g, R, x, R_b) - h);
-      SeiResult a = integrate_surface(g, table2_laws(), R, x, R_b), b = integrate_surface(g, table2_laws(), R, x, R_b, fine);
-      double scale = b.force[0].norm() + b.force[1].norm() + b.force[2].norm();
-      for (int l = 0; l < 3; ++l) worst = std::max(worst, relative_error(a.force[l], b.force[l], scale));
-      worst = std::max(worst, std::abs(a.lubrication_radius_m / b.lubrication_radius_m - 1));
-    }
-    INFO(name << ": worst relative difference " << worst);
-    CHECK(worst < 0.01);
+    Difference d = worst_difference(name, fine, 3);
+    INFO(name << ": worst relative difference, forces " << d.force << ", R_eff " << d.radius);
+    CHECK(d.force < 0.01);
+    CHECK(d.radius < 0.01);
+  }
+}
+
+TEST_CASE("SEI force range: 25 gaps with the paraboloidal tail restored against 60 gaps",
+          "[surface]") {
+  // Beyond h0 + 25 h0 the 1/h^3 pressures carry 0.15 % of a paraboloidal gap's force, which
+  // the restored tail gives back exactly; but an edge sloping away from a vertex adds a tail
+  // ~ (h0/h)^(3/2), so this is the range's own error: within 1 % of the forces and 1.5 % of
+  // R_eff (0.8 % and 1.4 % seen; a range of 20 gaps gave 1.3 % and 2.1 %).
+  SeiSettings wide;
+  wide.range_gaps = 60;
+  for (const char* name : {"cube", "irregular-b", "irregular-e"}) {
+    Difference d = worst_difference(name, wide, 5);
+    INFO(name << ": worst relative difference, forces " << d.force << ", R_eff " << d.radius);
+    CHECK(d.force < 0.01);
+    CHECK(d.radius < 0.015);
   }
 }

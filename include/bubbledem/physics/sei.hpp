@@ -12,11 +12,12 @@
 // the bubble centre (the perpendicular's foot on a face, the foot on the edge's axis, the
 // direction towards it on a vertex sphere), as one integral over the gap (radial_rule.hpp);
 // a face whose gap varies within the tolerance is one degree-2 leaf instead (centroid 3/4,
-// corners 1/12 each). Only patches that may come within the force range h < h_range are
-// visited (bounds: plane distance for faces, distance from the bubble centre for edges and
-// vertices). Rule::subdivide instead splits faces and vertex cones in triangles and edge
-// cylinders in rectangles while their gap varies by more than refine_fraction of its
-// smallest gap (the tests' independent reference).
+// corners 1/12 each). An edge whose axis's foot lies beyond its ends (it slopes away from
+// the bubble) is split in rectangles instead, which is cheaper there. Only patches that may
+// come within the force range h < h_range are visited (bounds: plane distance for faces,
+// distance from the bubble centre for edges and vertices). Rule::subdivide splits faces and
+// vertex cones in triangles and edge cylinders in rectangles while their gap varies by more
+// than refine_fraction of its smallest gap (the tests' independent reference).
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <array>
@@ -36,11 +37,14 @@ struct SeiSettings {
   double refine_fraction = 0.5;  // split while (h_max - h_min) > this * h_min
   int max_depth = 20;
   // Force range: h < h0 + max(range_gaps h0, range_debye / kappa) with h0 the smallest gap.
-  // The 1/h^3 pressures beyond h_c = (1 + range_gaps) h0 carry (h0/h_c)^2 = 0.23 % of a
+  // The 1/h^3 pressures beyond h_c = (1 + range_gaps) h0 carry (h0/h_c)^2 = 0.15 % of a
   // paraboloidal gap's force: the van der Waals and hydrophobic sums are divided by
   // 1 - (h0/h_c)^2, which restores that tail exactly for a paraboloid (as for the
-  // lubrication radius); the double layer beyond carries e^{-7} < 0.1 %.
-  double range_gaps = 20, range_debye = 7;
+  // lubrication radius); an edge sloping away from a vertex has a longer tail, ~ (h0/h)^1.5:
+  // within 1 % of the forces and 1.5 % of R_eff of a range of 60 gaps at random poses, 1 nm
+  // to 1 um (the smallest range of 5-gap steps that keeps the forces within 1 %). The double
+  // layer beyond carries e^{-7} < 0.1 %.
+  double range_gaps = 25, range_debye = 7;
   // Flat faces, edge cylinders and vertex spheres: the exact reduction to one integral over
   // the gap (radial_rule.hpp), or adaptive subdivision (the tests' independent reference).
   enum class Rule { radial, subdivide };
