@@ -109,6 +109,16 @@ Difference worst_difference(const char* name, const SeiSettings& other, unsigned
   }
   return worst;
 }
+
+// The cube and two fragments: the worst differences within the bounds.
+void check_shapes(const SeiSettings& other, unsigned seed, double force_bound, double radius_bound) {
+  for (const char* name : {"cube", "irregular-b", "irregular-e"}) {
+    Difference d = worst_difference(name, other, seed);
+    INFO(name << ": worst relative difference, forces " << d.force << ", R_eff " << d.radius);
+    CHECK(d.force < force_bound);
+    CHECK(d.radius < radius_bound);
+  }
+}
 }  // namespace
 
 TEST_CASE("SEI radial rules for faces, edges and vertices against fine subdivision at random poses",
@@ -119,12 +129,7 @@ TEST_CASE("SEI radial rules for faces, edges and vertices against fine subdivisi
   fine.faces = fine.edges = fine.vertices = SeiSettings::Rule::subdivide;
   fine.refine_fraction = 0.05;
   fine.max_depth = 30;
-  for (const char* name : {"cube", "irregular-b", "irregular-e"}) {
-    Difference d = worst_difference(name, fine, 3);
-    INFO(name << ": worst relative difference, forces " << d.force << ", R_eff " << d.radius);
-    CHECK(d.force < 0.01);
-    CHECK(d.radius < 0.01);
-  }
+  check_shapes(fine, 3, 0.01, 0.01);
 }
 
 TEST_CASE("SEI force range: 25 gaps with the paraboloidal tail restored against 60 gaps",
@@ -135,10 +140,5 @@ TEST_CASE("SEI force range: 25 gaps with the paraboloidal tail restored against 
   // R_eff (0.8 % and 1.4 % seen; a range of 20 gaps gave 1.3 % and 2.1 %).
   SeiSettings wide;
   wide.range_gaps = 60;
-  for (const char* name : {"cube", "irregular-b", "irregular-e"}) {
-    Difference d = worst_difference(name, wide, 5);
-    INFO(name << ": worst relative difference, forces " << d.force << ", R_eff " << d.radius);
-    CHECK(d.force < 0.01);
-    CHECK(d.radius < 0.015);
-  }
+  check_shapes(wide, 5, 0.01, 0.015);
 }
