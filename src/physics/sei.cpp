@@ -417,8 +417,8 @@ void integrate_edges(Integrator& in, const SurfaceGeometry& g, double R_b,
   for (const auto& e : g.edges) {
     Vector3d ev = e.b - e.a;
     double L = ev.norm();
-    Vector3d b = (e.n2 - e.n1.dot(e.n2) * e.n1).normalized();
-    double phi = std::atan2(e.n2.dot(b), e.n2.dot(e.n1));
+    const Vector3d& b = e.turn;
+    const double phi = e.angle;
     double t_foot = (o - e.a).dot(ev) / (L * L);
     if (rule == SeiSettings::Rule::radial && t_foot >= 0 && t_foot <= 1) {
       if ((e.a + t_foot * ev - o).norm() - r_e - R_b <= in.h_range())

@@ -30,8 +30,10 @@ void add_edges(SurfaceGeometry& g, const Shape& s, const std::vector<Vector3d>& 
       if (it == first.end()) {
         first.emplace(key, static_cast<int>(t));
       } else if (!same(normals[it->second], normals[t])) {
-        g.edges.push_back({s.vertices_m[key.first], s.vertices_m[key.second],
-                           normals[it->second], normals[t]});
+        const Vector3d &n1 = normals[it->second], &n2 = normals[t];
+        Vector3d turn = (n2 - n1.dot(n2) * n1).normalized();
+        g.edges.push_back({s.vertices_m[key.first], s.vertices_m[key.second], n1, n2, turn,
+                           std::atan2(n2.dot(turn), n2.dot(n1))});
       }
     }
 }

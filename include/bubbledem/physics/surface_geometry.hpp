@@ -25,6 +25,8 @@ struct SurfaceGeometry {
   struct Edge {
     Eigen::Vector3d a, b;     // the edge's end points (on the hull)
     Eigen::Vector3d n1, n2;   // the normals of its two faces
+    Eigen::Vector3d turn;     // unit normal to n1 towards n2: n(phi) = cos phi n1 + sin phi turn
+    double angle = 0;         // from n1 to n2 (< pi on a convex hull)
   };
   struct Vertex {
     Eigen::Vector3d v;                  // the hull vertex
