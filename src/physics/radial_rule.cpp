@@ -556,13 +556,25 @@ void cylinder_patch_nodes(const CylinderPatch& c, const Vector3d& o, double R_b,
   if (!f.facing || f.sigma1 <= f.sigma0 || f.eta1 <= f.eta0) return;
   const double q_in = f.q - f.r_e, h_near = q_in - R_b;  // the gap at the rectangle's origin
   auto gap = [&](double rho) { return h_near + rho * rho / (std::hypot(q_in, rho) + q_in); };
-  if (gap(std::hypot(std::clamp(0.0, f.sigma0, f.sigma1), std::clamp(0.0, f.eta0, f.eta1))) >= h_max)
-    return;  // out of range
-  Polygon g = make_polygon({{f.sigma0, f.eta0}, {f.sigma1, f.eta0}, {f.sigma1, f.eta1}, {f.sigma0, f.eta1}});
-  const double h_min = gap(g.rho_min), h_top = std::min(gap(g.rho_max), h_max);
-  if (h_top <= h_min) return;
+  // The rectangle's nearest and farthest radius, and the radii where its arcs kink: its
+  // sides' distances (as for the flat triangle's fans, a side through the origin has none)
+  // and its corners.
+  const double rho_min = std::hypot(std::clamp(0.0, f.sigma0, f.sigma1), std::clamp(0.0, f.eta0, f.eta1));
+  const double h_min = gap(rho_min);
+  if (h_min >= h_max) return;  // out of range
   std::vector<double> kinks = breaks;
-  for (double k : g.kink_radii) kinks.push_back(gap(k));
+  const std::array<Vector2d, 4> corner = {Vector2d(f.sigma0, f.eta0), Vector2d(f.sigma1, f.eta0),
+                                          Vector2d(f.sigma1, f.eta1), Vector2d(f.sigma0, f.eta1)};
+  double rho_max = 0;
+  for (int i = 0; i < 4; ++i) {
+    const Vector2d &P = corner[i], &Q = corner[(i + 1) % 4];
+    double d = std::abs(P.x() * Q.y() - P.y() * Q.x()) / (Q - P).norm();  // the side's line
+    if (d > 1e-12 * (P.norm() + Q.norm())) kinks.push_back(gap(d));
+    kinks.push_back(gap(P.norm()));
+    rho_max = std::max(rho_max, P.norm());
+  }
+  const double h_top = std::min(gap(rho_max), h_max);
+  if (h_top <= h_min) return;
   const Series series = make_series(f);
   gap_integral(h_min, h_top, kinks, [&](double h, double dh) {
     const double r = R_b + h, rho = std::sqrt(std::max(0.0, (h - h_near) * (r + q_in)));

@@ -85,7 +85,7 @@ struct CylinderPatch {
 //   integral of k w m dA = integral dh (k(h) / r) integral dchi G(eta) (sigma e +
 //                          (r_e cos psi - q) u0 + r_e sin psi v0),
 // G = sqrt(r_e / q) (q cos psi - r_e) / cos(psi / 2), cos psi = 1 - eta^2 / (2 r_e q),
-// over the rectangle's arcs at radius rho (its signed fans, as for the flat triangle). G is
+// over the arcs of the circle of radius rho inside the rectangle (cut side by side). G is
 // a series in x = eta^2 / (4 r_e q) < 1/2 (that of (1 - x)^(-1/2)), and the arcs' integrals
 // of sin^2k chi follow in closed form from their ends; where that recurrence would lose
 // precision (circles much wider than the facing strip) the arcs get Gauss-Legendre points.
