@@ -71,10 +71,9 @@ struct Params {
   double lubrication_range_diameters = 1;      // h_L = this * d
   double surface_force_cutoff_m = 0.5 * 1e-9;
   FilmModel film_model = FilmModel::paper;
-  // film.lubrication_shape_gap_nm (surface model): beyond this gap the lubrication radius is
-  // the one the local shape gives at this gap, as the paper's R* is fixed; about h_crit,
-  // where the drainage is decided (docs/surface_model.md).
-  double lubrication_shape_gap_m = 60 * 1e-9;
+  // film.reuse_fraction (surface model): an integration is reused while the gap and the pose
+  // relative to the bubble move its local gaps by less than this fraction (SeiCache).
+  double film_reuse_fraction = 0.02;
 
   // Events and end of run.
   double stable_alpha_rate_rad_s = 1;

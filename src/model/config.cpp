@@ -13,6 +13,8 @@ namespace {
 void apply_node(Params& p, const std::string& key, const toml::node& node,
                 const std::string& where) {
   const model::Key* k = model::find_key(key);
+  if (std::string why = model::removed_key(key); !k && !why.empty())
+    throw InputError(where + ": key '" + key + "' " + why);
   if (!k)
     throw InputError(where + ": unknown key '" + key + "' (did you mean '" +
                      model::nearest_key(key) + "'? `bubbledem config --defaults` lists all keys)");

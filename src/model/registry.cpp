@@ -254,10 +254,10 @@ std::vector<Key> build() {
                      {{"paper", FilmModel::paper}, {"surface", FilmModel::surface}},
                      "film forces: the paper's (R* at the closest point) or surface element "
                      "integration over the rounded hull (docs/surface_model.md)"));
-  v.push_back(number("film.lubrication_shape_gap_nm", "nm", &P::lubrication_shape_gap_m, 1e-9,
-                     kPositive,
-                     "film.model = \"surface\": beyond this gap the lubrication radius is the "
-                     "local shape's at this gap (fixed, like the paper's R*)"));
+  v.push_back(number("film.reuse_fraction", "", &P::film_reuse_fraction, 1,
+                     Range{0, 0.5, true, true},
+                     "film.model = \"surface\": an integration is reused while the gap and the "
+                     "pose move the local gaps by less than this fraction (0: every step)"));
   v.push_back(number("events.stable_alpha_rate_rad_s", "rad/s", &P::stable_alpha_rate_rad_s, 1,
                      kPositive, "E: |d alpha/dt| below this ..."));
   v.push_back(number("events.stable_duration_ms", "ms", &P::stable_duration_s, 1e-3, kPositive,
@@ -324,6 +324,14 @@ const Key* find_key(const std::string& name) {
   for (const auto& k : keys())
     if (k.name == name) return &k;
   return nullptr;
+}
+
+std::string removed_key(const std::string& name) {
+  if (name == "film.lubrication_shape_gap_nm")
+    return "was removed: the surface model's lubrication is now Reynolds' squeeze film at the "
+           "actual gap, never a radius frozen at this gap (docs/surface_model.md section 3); "
+           "its reuse between steps is set by 'film.reuse_fraction'";
+  return "";
 }
 
 std::string nearest_key(const std::string& name) {

@@ -20,5 +20,7 @@ struct Key {
 const std::vector<Key>& keys();
 const Key* find_key(const std::string& name);
 std::string nearest_key(const std::string& name);
+// For a key that existed once and was removed: why, and what replaces it ("" otherwise).
+std::string removed_key(const std::string& name);
 
 }  // namespace bubbledem::model

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "bubbledem/physics/forces.hpp"
+#include "bubbledem/physics/squeeze_film.hpp"
 
 namespace bubbledem {
 namespace {
@@ -35,9 +36,11 @@ struct Builder {
     a.F.tail<3>() += torque;
     a.normal_N[static_cast<int>(f)] = force.dot(n);
   }
-  void normal_damping(Force f, double coefficient) {
+  void normal_damping(Force f, double coefficient) { damping_along(f, coefficient, a.J); }
+  // A damper on the velocity J u (a point's velocity along a direction).
+  void damping_along(Force f, double coefficient, const Eigen::Matrix<double, 1, 6>& J) {
     if (!p.on(f) || coefficient <= 0) return;
-    a.C += coefficient * a.J.transpose() * a.J;
+    a.C += coefficient * J.transpose() * J;
     a.normal_damping[static_cast<int>(f)] += coefficient;
   }
   void normal_stiffness(Force f, double k) {
@@ -61,10 +64,16 @@ void add_body_forces(Builder& b, const Params& p, const Derived& d, const FilmSt
 }
 
 // Before rupture: lubrication, the EDLVO surface forces and the contact spring-dashpot.
+// Under film.model = "surface" only the analytic sphere comes here: its lubrication is then
+// the same squeeze film over its real gap as a polyhedron's (squeeze_film.hpp), not Taylor's.
 void add_film_forces(Builder& b, const Params& p, const Derived& d, double h) {
-  double h_s = std::max(h, p.surface_force_cutoff_m);
+  double h_s = std::max(h, p.surface_force_cutoff_m), radius = d.R_star;
+  if (p.film_model == FilmModel::surface) {
+    radius = sphere_squeeze_radius_m(d.R, p.bubble_radius_m, h_s);
+    b.a.lubrication_radius_m = radius;
+  }
   b.normal_damping(Force::lubrication, forces::lubrication_coefficient_N_s_m(
-                                           p.viscosity_Pa_s, d.R_star, h, h_s, d.h_L));
+                                           p.viscosity_Pa_s, radius, h, h_s, d.h_L));
   double vdw = forces::van_der_waals_N(d.A_J, d.R_star, h_s);
   double edl = forces::double_layer_N(p.relative_permittivity, d.R_star, d.kappa_1_m, d.psi_p_V,
                                       d.psi_b_V, h_s);
@@ -85,14 +94,19 @@ void add_film_forces(Builder& b, const Params& p, const Derived& d, double h) {
 }
 
 // film.model = "surface": the same film forces from surface element integration over the
-// rounded hull; lubrication with the gap's effective radius R_eff instead of R*.
+// rounded hull; lubrication from Reynolds' squeeze film at the actual gap (R_eff instead of
+// R*), acting along the film's pressure-weighted direction through its pressure centre.
 void add_surface_film_forces(Builder& b, const Params& p, const Derived& d,
                              const SurfaceFilm& surface, const ParticleState& s, const Gap& gap) {
   double h = gap.h_m, h_s = std::max(h, p.surface_force_cutoff_m);
   SurfaceFilmForces f = surface_film_forces(p, d, surface, s.x, gap);
   b.a.lubrication_radius_m = f.lubrication_radius_m;
-  b.normal_damping(Force::lubrication, forces::lubrication_coefficient_N_s_m(
-                                           p.viscosity_Pa_s, f.lubrication_radius_m, h, h_s, d.h_L));
+  const Vector3d& m = f.pressure_direction;
+  b.a.J_lubrication << m.transpose(), (f.pressure_centre - s.x).cross(m).transpose();
+  b.damping_along(Force::lubrication,
+                  forces::lubrication_coefficient_N_s_m(p.viscosity_Pa_s, f.lubrication_radius_m,
+                                                        h, h_s, d.h_L),
+                  b.a.J_lubrication);
   const Force laws[3] = {Force::van_der_waals, Force::double_layer, Force::hydrophobic};
   // Every element force passes through the bubble centre: torque -x x F for each law.
   for (int l = 0; l < 3; ++l)
@@ -127,6 +141,7 @@ ForceAssembly assemble_forces(const Params& p, const Derived& d, const ParticleS
   ForceAssembly a;
   Vector3d r = gap.c - s.x;
   a.J << gap.n.transpose(), r.cross(gap.n).transpose();
+  a.J_lubrication = a.J;
   Builder b{p, a, r, gap.n};
   add_body_forces(b, p, d, film);
   if (film.attached)
@@ -146,7 +161,7 @@ void use_midpoint_gap(ForceAssembly& a, const Params& p, const Derived& d, doubl
   double radius = a.lubrication_radius_m > 0 ? a.lubrication_radius_m : d.R_star;
   double c = forces::lubrication_coefficient_N_s_m(
       p.viscosity_Pa_s, radius, h_mid, std::max(h_mid, p.surface_force_cutoff_m), d.h_L);
-  a.C += (c - a.normal_damping[i]) * a.J.transpose() * a.J;
+  a.C += (c - a.normal_damping[i]) * a.J_lubrication.transpose() * a.J_lubrication;
   a.normal_damping[i] = c;
 }
 
@@ -156,6 +171,9 @@ std::array<double, kForceCount> normal_components(const ForceAssembly& a, const 
   std::array<double, kForceCount> out = a.normal_N;
   double v_n = a.J.dot(u_new);
   for (int i = 0; i < kForceCount; ++i) out[i] -= a.normal_damping[i] * v_n;
+  // Lubrication: along its own direction, at its pressure centre's velocity.
+  const int lub = static_cast<int>(Force::lubrication);
+  out[lub] = a.normal_N[lub] - a.normal_damping[lub] * a.J_lubrication.dot(u_new);
   if (p.on(Force::drag))
     out[static_cast<int>(Force::drag)] =
         -forces::stokes_drag_coefficient_N_s_m(p.viscosity_Pa_s, d.R) * u_new.head<3>().dot(n);

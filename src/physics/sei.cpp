@@ -9,6 +9,7 @@
 #include "bubbledem/physics/radial_rule.hpp"
 #include "bubbledem/physics/forces.hpp"
 #include "bubbledem/physics/plate_laws.hpp"
+#include "bubbledem/physics/squeeze_film.hpp"
 
 namespace bubbledem {
 namespace {
@@ -28,7 +29,7 @@ struct Local {
 // pressure terms (psi_p psi_b and psi_p^2 + psi_b^2).
 struct Point {
   Vector3d q, p, m;
-  double h = 0, k3 = 0, kEc = 0, kEs = 0;  // kEc, kEs: w times the EDL's two pressure terms
+  double h = 0, w = 0, k3 = 0, kEc = 0, kEs = 0;  // kEc, kEs: w times the EDL's two pressure terms
 };
 class Integrator {
  public:
@@ -39,14 +40,32 @@ class Integrator {
     h0_ = std::max(h_min, laws.cutoff_m);
     h_cube_ = h0_ + s.range_gaps * h0_;
     h_edl_ = laws.double_layer ? h0_ + s.range_debye / laws.kappa_1_m : 0;
-    out_.h_range_m = h_range_ = std::max(h_cube_, h_edl_);
+    h_film_ = s.film_range_m > 0 ? h0_ + s.film_range_m : 0;
+    split_ = s.film_split_m > 0 ? s.film_split_m : h_film_;
+    double reach = s.film_near_only ? std::min(h_film_, split_) : h_film_;
+    out_.h_range_m = h_range_ = std::max({h_cube_, h_edl_, reach});
+    out_.h_film_m = h_film_;
     out_.h0_m = h0_;
     o_body_ = -R.transpose() * x;  // the bubble centre in the body frame
     breaks_ = {laws.cutoff_m, h_cube_};  // where the kernels kink or end (the radial rules)
     if (h_edl_ > 0) breaks_.push_back(h_edl_);
   }
 
+  // A film node within the film's reach: near (below the split) or far.
+  void film_node(const FilmNode& nd) {
+    if (nd.h_m >= h_film_) return;
+    if (nd.h_m < split_)
+      out_.film.push_back(nd);
+    else if (!s_.film_near_only)
+      out_.film_far.push_back(nd);
+  }
+
+  // The squeeze-film factor of the patches that follow (squeeze_film.hpp): 1 for faces and
+  // vertex spheres, the elliptic contact's for edge cylinders.
+  void set_anisotropy(double s) { anisotropy_ = s; }
+
   double h_range() const { return h_range_; }
+  double cutoff() const { return laws_.cutoff_m; }
   const Vector3d& bubble_centre_body() const { return o_body_; }
 
   Point eval(const Vector3d& q, const Local& l) {
@@ -58,6 +77,7 @@ class Integrator {
     pt.m = pt.p / r;
     pt.h = r - R_b_;
     double w = -(R_ * l.n).dot(pt.m) * l.density;
+    pt.w = w;
     if (w > 0) {  // each kernel within its own range
       double hs = std::max(pt.h, laws_.cutoff_m);
       if (hs < h_cube_) pt.k3 = w / (hs * hs * hs);
@@ -74,7 +94,10 @@ class Integrator {
     s3_ += (weighted_area * pt.k3) * pt.m;
     sEc_ += (weighted_area * pt.kEc) * pt.m;
     sEs_ += (weighted_area * pt.kEs) * pt.m;
-    l3_ += weighted_area * pt.k3;
+    if (pt.w > 0) {
+      double area = weighted_area * pt.w;
+      film_node({pt.h, area, area * pt.m, anisotropy_});
+    }
   }
   // Triangle leaf: the degree-2 rule, centroid weight 3/4, corners 1/12 each.
   void leaf(double area, const Point& a, const Point& b, const Point& c, const Point& g) {
@@ -171,11 +194,8 @@ class Integrator {
     out_.evaluations += static_cast<long>(nodes_.size());
     for (const GapNode& nd : nodes_) {
       double hs = std::max(nd.h_m, laws_.cutoff_m);
-      if (hs < h_cube_) {
-        double k3 = 1 / (hs * hs * hs);
-        face_s3_ += k3 * nd.vector_m2;
-        l3_ += k3 * nd.scalar_m2;
-      }
+      film_node({nd.h_m, nd.scalar_m2, R_ * nd.vector_m2, anisotropy_});
+      if (hs < h_cube_) face_s3_ += nd.vector_m2 / (hs * hs * hs);
       if (hs < h_edl_) {
         auto [cross, squares] = edl_.pressure_terms_Pa(hs);
         face_sEc_ += cross * nd.vector_m2;
@@ -197,7 +217,10 @@ class Integrator {
     if (laws_.hydrophobic) out_.force[2] = (-restore * laws_.K_J / (6 * kPi)) * s3_;
     Vector3d total = out_.force[0] + out_.force[1] + out_.force[2];
     out_.torque = -x_.cross(total);  // every element force passes through the bubble centre
-    out_.lubrication_radius_m = restore * l3_ * h0_ * h0_ / kPi;
+    if (h_film_ > 0) {
+      SqueezeFilmInput film{h0_, h_film_, laws_.cutoff_m};
+      out_.lubrication_radius_m = squeeze_film({{&out_.film}, {&out_.film_far}}, film).radius_m;
+    }
     return out_;
   }
 
@@ -294,11 +317,13 @@ class Integrator {
   Vector3d x_, o_body_;
   double R_b_, h0_ = 0, h_range_ = 0;
   double h_cube_ = 0, h_edl_ = 0;  // the ranges of the 1/h^3 kernel and of the double layer
+  double h_film_ = 0;              // the squeeze film's nodes reach this gap (0: none)
+  double split_ = 0;               // ... those from this gap on are the far ones
+  double anisotropy_ = 1;
   SeiSettings s_;
   plate::DoubleLayer edl_;
   Vector3d s3_ = Vector3d::Zero(), sEc_ = Vector3d::Zero(), sEs_ = Vector3d::Zero();
   Vector3d face_s3_ = Vector3d::Zero(), face_sEc_ = Vector3d::Zero(), face_sEs_ = Vector3d::Zero();
-  double l3_ = 0;
   std::vector<GapNode> nodes_;
   std::vector<double> breaks_;
   SeiResult out_;
@@ -359,6 +384,7 @@ struct VertexPatch {
 void integrate_faces(Integrator& in, const SurfaceGeometry& g, double R_b,
                      SeiSettings::Rule rule) {
   const Vector3d& o = in.bubble_centre_body();
+  in.set_anisotropy(1);
   for (const auto& f : g.faces) {
     double side = f.n.dot(f.a - o);  // distance of the bubble centre from the face plane
     if (side >= 0) continue;         // the bubble is behind the face: it does not face it
@@ -407,6 +433,24 @@ EdgeWindow edge_window(const Vector3d& o, const Vector3d& a, const Vector3d& ev,
   return w;
 }
 
+// The squeeze-film factor of an edge cylinder (squeeze_film.hpp) of radius r_e whose axis
+// lies at q from the bubble centre o, its foot on the edge: its gap is elliptic, R_x = r_e (q -
+// r_e) / q across, R_y = q - r_e along, where the film lies on it, i.e. where the direction to
+// o lies inside its normals' range by more than the film's half-width across,
+// psi_f = sqrt(2 h / r_e) (h its smallest gap); at the range's ends the film spreads onto the
+// faces: the factor goes linearly to 1 there (a face's rim, a flat-turning edge).
+double edge_anisotropy(const SurfaceGeometry::Edge& e, const Vector3d& foot, const Vector3d& o,
+                       double r_e, double R_b, double cutoff) {
+  Vector3d to_o = o - foot;
+  double q = to_o.norm(), q_in = std::max(q - r_e, r_e);
+  double psi = std::atan2(to_o.dot(e.turn), to_o.dot(e.n1));
+  double inside = std::min(psi, e.angle - psi);
+  if (inside <= 0) return 1;
+  double psi_f = std::sqrt(2 * std::max(q_in - R_b, cutoff) / r_e);
+  double on = std::min(1.0, inside / psi_f);
+  return 1 - on * (1 - elliptic_factor(r_e * q_in / q, q_in));
+}
+
 // Each edge's window is cut into pieces about 8 times as long as its arc r_e Phi is wide
 // (Phi taken as at least 1 rad), so that pieces far out of range are skipped whole; the
 // rectangles' directional splitting does the rest.
@@ -420,7 +464,9 @@ void integrate_edges(Integrator& in, const SurfaceGeometry& g, double R_b,
     const Vector3d& b = e.turn;
     const double phi = e.angle;
     double t_foot = (o - e.a).dot(ev) / (L * L);
-    if (rule == SeiSettings::Rule::radial && t_foot >= 0 && t_foot <= 1) {
+    bool foot_on_edge = t_foot >= 0 && t_foot <= 1;
+    in.set_anisotropy(foot_on_edge ? edge_anisotropy(e, e.a + t_foot * ev, o, r_e, R_b, in.cutoff()) : 1);
+    if (rule == SeiSettings::Rule::radial && foot_on_edge) {
       if ((e.a + t_foot * ev - o).norm() - r_e - R_b <= in.h_range())
         in.cylinder_patch({e.a, ev / L, e.n1, b, L, r_e, phi});
       continue;
@@ -447,6 +493,7 @@ void integrate_vertices(Integrator& in, const SurfaceGeometry& g, double R_b,
                         SeiSettings::Rule rule) {
   const Vector3d& o = in.bubble_centre_body();
   double r_e = g.edge_radius_m;
+  in.set_anisotropy(1);
   for (const auto& v : g.vertices) {
     if ((v.v - o).norm() - r_e - R_b > in.h_range()) continue;
     if (rule == SeiSettings::Rule::radial && in.sphere_patch({v.v, r_e, v.cone})) continue;

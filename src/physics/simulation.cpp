@@ -57,6 +57,7 @@ Simulation::Simulation(const Params& p, const Shape& shape, const Eigen::Quatern
   if (surface) {
     surface_ = std::make_unique<SurfaceGeometry>(make_surface_geometry(shape, p.edge_radius_m));
     sei_cache_.extent_m = shape.circumscribed_radius_m + p.edge_radius_m;
+    sei_cache_.gap_fraction = p.film_reuse_fraction;
   }
   inertia_local_ = d_.mass_kg * shape.inertia_per_mass_m2;
   // Exact mass and principal inertia from the polyhedron, never Bullet's bounding-box
@@ -153,7 +154,7 @@ void Simulation::step() {
   a.F.tail<3>() -= s.omega.cross(Iw);
   a.F.head<3>() += spherical_frame_force(s.x, s.v, d_.mass_kg);
   dt_ = choose_dt(a);
-  use_midpoint_gap(a, p_, d_, gap_.h_m, a.J.dot(u), dt_);
+  use_midpoint_gap(a, p_, d_, gap_.h_m, a.J_lubrication.dot(u), dt_);
   Mat6 A = M + dt_ * a.C + 0.5 * dt_ * a.C_drag + dt_ * dt_ * a.K;
   Vec6 u_new = A.llt().solve((M - 0.5 * dt_ * a.C_drag) * u + dt_ * a.F);
   check_finite(u_new, "velocity");

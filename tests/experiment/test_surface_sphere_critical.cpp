@@ -75,23 +75,24 @@ Shape tessellated_sphere(double d) {
 }
 }  // namespace
 
-TEST_CASE("a finely tessellated sphere under the surface model has the sphere's critical "
-          "angle within 0.3 deg",
+TEST_CASE("a finely tessellated sphere under the surface model has the analytic sphere's "
+          "critical angle within 0.3 deg",
           "[surface][critical][slow]") {
   Shape facets = tessellated_sphere(100e-6);
   INFO(facets.triangles.size() << " triangles, circumscribed radius "
                                << facets.circumscribed_radius_m);
   CHECK(facets.circumscribed_radius_m == Approx(50e-6).epsilon(1e-3));
-  Params paper;
-  CriticalResult sphere = find_critical(paper, make_sphere(100e-6));
-  Params surface = paper;
+  // The analytic sphere under "surface": the paper's surface forces (their Derjaguin limit)
+  // and the squeeze film over its real gap in closed form (squeeze_film.hpp).
+  Params surface;
   surface.film_model = FilmModel::surface;
+  CriticalResult sphere = find_critical(surface, make_sphere(100e-6));
   surface.edge_radius_m = 0;
   surface.release_orientation_wxyz = std::array<double, 4>{1, 0, 0, 0};
   CriticalOptions opts;
   opts.guess_m = sphere.offset_m;
   CriticalResult faceted = find_critical(surface, facets, opts);
-  INFO("phi_c: sphere (paper) " << sphere.angle_deg << " deg (R_c " << sphere.offset_m
+  INFO("phi_c: analytic sphere " << sphere.angle_deg << " deg (R_c " << sphere.offset_m
                                 << " m), tessellated (surface) " << faceted.angle_deg
                                 << " deg (R_c " << faceted.offset_m << " m)");
   CHECK(std::abs(faceted.angle_deg - sphere.angle_deg) < 0.3);
@@ -114,7 +115,9 @@ TEST_CASE("tessellated sphere: SEI lubrication radius and van der Waals against 
       double support = 0;
       for (const auto& v : facets.vertices_m) support = std::max(support, v.dot(down));
       Eigen::Vector3d x = -down * (R_b + h + support);
-      SeiResult r = integrate_surface(g, laws, Eigen::Matrix3d::Identity(), x, R_b);
+      SeiSettings film;
+      film.film_range_m = 2 * R;  // h_L = d
+      SeiResult r = integrate_surface(g, laws, Eigen::Matrix3d::Identity(), x, R_b, film);
       double derjaguin = laws.A_J * R_star / (6 * h * h);
       std::printf("lambda %5.1f deg  h %8.1e m  R_eff/R* %.4f  F_vdW/Derjaguin %.4f  evals %ld\n",
                   lambda_deg, h, r.lubrication_radius_m / R_star, r.force[0].norm() / derjaguin,

@@ -9,6 +9,8 @@
 #include "bubbledem/physics/forces.hpp"
 #include "bubbledem/physics/plate_laws.hpp"
 #include "bubbledem/physics/sei.hpp"
+#include "bubbledem/physics/squeeze_film.hpp"
+#include "physics/reynolds_reference.hpp"
 
 using namespace bubbledem;
 using Catch::Detail::Approx;
@@ -130,8 +132,38 @@ TEST_CASE("SEI on a finely tessellated sphere reproduces Derjaguin within 2 % ov
     SeiResult l = integrate_surface(g, like, Eigen::Matrix3d::Identity(), x, R_b);
     CHECK(l.force[1].dot(n) ==
           Approx(forces::double_layer_N(kEpsR, R_star, kKappa, kPsiB, kPsiB, h)).epsilon(tol));
-    CHECK(r.lubrication_radius_m == Approx(R_star).epsilon(tol));
     // Forces through the bubble centre: no torque for a centre on the axis.
     CHECK(r.torque.norm() <= 1e-3 * r.force[2].norm() * R);
+  }
+}
+
+TEST_CASE("squeeze film of a finely tessellated sphere: Taylor in the thin film, Reynolds over "
+          "its real gap", "[surface][lubrication]") {
+  Shape cap = tessellated_hemisphere(0.02e-6, 1.05);
+  SurfaceGeometry g = make_surface_geometry(cap, 0);
+  SeiSettings film;
+  film.film_range_m = 2 * R;  // h_L = d
+  for (double h : {1e-9, 10e-9, 30e-9, 100e-9, 1e-6, 3e-6, 10e-6}) {
+    INFO("h = " << h);
+    SeiResult r = integrate_surface(g, table2_laws(), Eigen::Matrix3d::Identity(), centre_at_gap(h), R_b, film);
+    // Reynolds' axisymmetric solution over the two spheres' real gap (the reference's flat
+    // convention: lateral rho, the radial gap of the sphere's point there), p = 0 at rho = R.
+    auto gap = [&](double rho) {
+      double z = h + R - std::sqrt(R * R - rho * rho);
+      return std::hypot(rho, R_b + z) - R_b;
+    };
+    double F = 6 * kPi * 1e-3 * r.lubrication_radius_m * r.lubrication_radius_m / h;
+    double reynolds = bubbledem::reynolds_ref::squeeze_force_axisymmetric(gap, R, 1e-3, 1);
+    double taylor = 6 * kPi * 1e-3 * R_star * R_star / h;
+    INFO("closure/Reynolds " << F / reynolds << ", closure/Taylor " << F / taylor);
+    // The analytic sphere's closed form, in the closure's own convention: the same.
+    CHECK(r.lubrication_radius_m == Approx(sphere_squeeze_radius_m(R, R_b, h)).epsilon(0.01));
+    // The reference projects on the bubble's tangent plane, the closure on the spheres
+    // concentric with it: they differ by about (slope) rho / R_b, 9 % at 10 um, where the film
+    // reaches the sphere's equator (docs/surface_model.md section 3).
+    CHECK(F == Approx(reynolds).epsilon(h <= 100e-9 ? 0.02 : 0.1));
+    // Taylor's law is the real gap's thin-film limit: within 2 % up to 30 nm (at 1 um the
+    // sphere's finite size and curvature take 15 %, docs/surface_model.md).
+    if (h <= 30e-9) CHECK(F == Approx(taylor).epsilon(0.02));
   }
 }

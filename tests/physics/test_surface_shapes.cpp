@@ -17,47 +17,18 @@ using namespace bubbledem;
 using Catch::Detail::Approx;
 
 namespace {
+using sei_test::a_face_normal;
+using sei_test::a_vertex;
+using sei_test::centre_at_gap;
+using sei_test::pointing_down;
+using sei_test::quat_setting;
 using sei_test::R_b;
 using sei_test::r_e;
 using sei_test::table2_laws;
 
-// The rotation that points the body direction `down` along world -z.
-Eigen::Quaterniond pointing_down(const Eigen::Vector3d& down) {
-  return Eigen::Quaterniond::FromTwoVectors(down.normalized(), Eigen::Vector3d(0, 0, -1));
-}
-
-// The cube's first vertex, and the outward normal of its first triangle, in the body frame.
-Eigen::Vector3d a_vertex(const Shape& s) { return s.vertices_m[s.triangles[0][0]]; }
-Eigen::Vector3d a_face_normal(const Shape& s) {
-  const auto& t = s.triangles[0];
-  const auto &a = s.vertices_m[t[0]], &b = s.vertices_m[t[1]], &c = s.vertices_m[t[2]];
-  return (b - a).cross(c - a).normalized();
-}
-
-// The centre of mass straight above the bubble with the rounded hull at gap h (checked
-// with Bullet's GJK on the hull with margin r_e).
-Eigen::Vector3d centre_at_gap(const Shape& s, const Eigen::Quaterniond& q, double h) {
-  double support = 0;  // the hull's extent below its centre along world -z
-  for (const auto& v : s.vertices_m) support = std::max(support, -(q * v).z());
-  Eigen::Vector3d x(0, 0, R_b + h + r_e + support);
-  auto collision = make_collision_shape(s, r_e);
-  GapQuery query(*collision, R_b);
-  Gap g = query(btTransform(btQuaternion(q.x(), q.y(), q.z(), q.w()), btVector3(x.x(), x.y(), x.z())));
-  CHECK(g.h_m == Approx(h).epsilon(1e-6));
-  return x;
-}
-
-std::string quat_setting(const Eigen::Quaterniond& q) {
-  std::ostringstream s;
-  s.precision(17);
-  s << "release.orientation_quat=[" << q.w() << ", " << q.x() << ", " << q.y() << ", " << q.z()
-    << "]";
-  return s.str();
-}
 }  // namespace
 
-TEST_CASE("a rounded vertex against a flat face at the same gap: forces by R*_v / R_b, "
-          "lubrication by (R*_v / R_b)^2",
+TEST_CASE("a rounded vertex against a flat face at the same gap: forces by R*_v / R_b",
           "[surface]") {
   Shape cube = resolve_shape("cube", 100e-6);
   SurfaceGeometry g = make_surface_geometry(cube, r_e);
@@ -82,11 +53,7 @@ TEST_CASE("a rounded vertex against a flat face at the same gap: forces by R*_v 
     // r_e = 2 um spills over the vertex's normal cone onto the edges, where the sphere's
     // closed form no longer holds (docs/surface_model.md); check it where it does.
     if (h < 10e-9) CHECK(v.force[1].z() / f.force[1].z() == Approx(R_v / R_b).epsilon(0.03));
-    CHECK(f.lubrication_radius_m == Approx(R_b).epsilon(0.02));
-    CHECK(v.lubrication_radius_m == Approx(R_v).epsilon(0.03));
-    double c_v = forces::lubrication_coefficient_N_s_m(1e-3, v.lubrication_radius_m, h, h, 100e-6);
-    double c_f = forces::lubrication_coefficient_N_s_m(1e-3, f.lubrication_radius_m, h, h, 100e-6);
-    CHECK(c_v / c_f == Approx((R_v / R_b) * (R_v / R_b)).epsilon(0.06));
+    // (Their squeeze films: tests/physics/test_squeeze_film.cpp.)
   }
 }
 

@@ -40,6 +40,9 @@ struct ForceAssembly {
   Mat6 C_drag = Mat6::Zero();  // Stokes drag, translation and rotation: trapezoidal
   Mat6 K = Mat6::Zero();  // gap stiffness
   Eigen::Matrix<double, 1, 6> J;  // normal velocity of the closest point, v_n = J u
+  // The lubrication's: the normal velocity of the squeeze film's pressure centre along its
+  // direction (film.model = "surface"), else J.
+  Eigen::Matrix<double, 1, 6> J_lubrication;
   // Normal-direction damping coefficient of each law (force_n = -coef * v_n).
   std::array<double, kForceCount> normal_damping{};
   std::array<double, kForceCount> normal_N{};  // explicit normal components (n . F)

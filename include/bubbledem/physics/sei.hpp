@@ -21,7 +21,9 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <array>
+#include <vector>
 
+#include "bubbledem/physics/squeeze_film.hpp"
 #include "bubbledem/physics/surface_geometry.hpp"
 
 namespace bubbledem {
@@ -49,6 +51,12 @@ struct SeiSettings {
   // the gap (radial_rule.hpp), or adaptive subdivision (the tests' independent reference).
   enum class Rule { radial, subdivide };
   Rule faces = Rule::radial, edges = Rule::radial, vertices = Rule::radial;
+  // The squeeze film's reach beyond the smallest gap (0: no film nodes): its nodes cover the
+  // facing surface at local gaps h < h0 + film_range_m (squeeze_film.hpp). Nodes at gaps of
+  // film_split_m and more go to SeiResult::film_far (0: none); with film_near_only they are
+  // not integrated at all (the range ends at the split or the forces' ranges).
+  double film_range_m = 0, film_split_m = 0;
+  bool film_near_only = false;
 };
 
 struct SeiResult {
@@ -59,9 +67,10 @@ struct SeiResult {
   // their sum is force[1]; they scale differently with the gap.
   std::array<Eigen::Vector3d, 2> double_layer_terms{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
   Eigen::Vector3d torque = Eigen::Vector3d::Zero();  // of their sum, about the centre of mass
-  // R_eff = (1 / (pi h0 (1 - (h0/h_range)^2))) * integral of (h0/h_s)^3 (-n.m) dA, h0 the gap:
-  // exactly R* for a paraboloidal gap h0 + r^2 / 2R* (the factor restores its tail beyond
-  // h_range), R_b for a flat face, sqrt(Rx Ry) for an elliptic gap h0 + x^2/2Rx + y^2/2Ry.
+  // The squeeze film (with settings.film_range_m > 0): the facing surface's nodes up to the
+  // gap h_film, and its R_eff there (squeeze_film.hpp).
+  std::vector<FilmNode> film, film_far;  // below and beyond settings.film_split_m
+  double h_film_m = 0;
   double lubrication_radius_m = 0;
   double h_range_m = 0;
   double h0_m = 0;  // the smallest gap (rounded_hull_gap, at least the cut-off)

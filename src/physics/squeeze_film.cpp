@@ -1,0 +1,113 @@
+// The equivalent axisymmetric squeeze film (squeeze_film.hpp, docs/surface_model.md section 3).
+#include "bubbledem/physics/squeeze_film.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "bubbledem/physics/forces.hpp"
+
+namespace bubbledem {
+namespace {
+
+constexpr double kBinsPerDecade = 64;  // gap ratio 1.037 per bin
+
+// The nodes of one bin: their area, mean gap (area-weighted), force-share factor and moment.
+struct Bin {
+  double area = 0, area_h = 0, area_s = 0;
+  Eigen::Vector3d moment = Eigen::Vector3d::Zero();
+  double h() const { return area_h / area; }
+};
+
+constexpr double kPerLn = kBinsPerDecade / 2.302585092994046;  // bins per unit of ln h
+
+void bin_part(const FilmPart& part, const SqueezeFilmInput& in, double base, double top,
+              std::vector<Bin>& bins) {
+  const double per = kPerLn;
+  for (const FilmNode& nd : *part.nodes) {
+    if (nd.area_m2 <= 0) continue;
+    double along = part.n.dot(nd.moment_m2) / nd.area_m2;
+    double h = std::max(nd.h_m + part.shift_m * along, in.cutoff_m);
+    if (h >= top) continue;
+    auto b = static_cast<size_t>(std::max(0.0, per * std::log(h / base)));
+    Bin& bin = bins[std::min(b, bins.size() - 1)];
+    bin.area += nd.area_m2;
+    bin.area_h += nd.area_m2 * h;
+    bin.area_s += nd.area_m2 * nd.anisotropy;
+    bin.moment += part.turn * nd.moment_m2;
+  }
+}
+
+}  // namespace
+
+double sphere_squeeze_radius_m(double R, double R_b, double h0) {
+  // 8-point Gauss-Legendre on [-1, 1].
+  static const double x[8] = {-0.9602898564975363, -0.7966664774136267, -0.5255324099163290,
+                              -0.1834346424956498, 0.1834346424956498,  0.5255324099163290,
+                              0.7966664774136267,  0.9602898564975363};
+  static const double w[8] = {0.1012285362903763, 0.2223810344533745, 0.3137066458778873,
+                              0.3626837833783620, 0.3626837833783620, 0.3137066458778873,
+                              0.2223810344533745, 0.1012285362903763};
+  const double D = R_b + R + h0, r0 = D - R, r_top = std::sqrt(D * D - R * R);
+  const double pi = forces::kPi;
+  auto area = [&](double r) { return (pi / D) * ((D * D - R * R) * (r - r0) - (r * r * r - r0 * r0 * r0) / 3); };
+  auto rate = [&](double r) { return (pi / D) * (D * D - R * R - r * r); };  // dA/dr
+  // u = ln(h - h0 + h0): panels in ln(h) from h0 to the silhouette's gap, a factor 4 each.
+  const double h_top = r_top - R_b;
+  double sum = 0;
+  for (double a = h0; a < h_top; a *= 4) {
+    double b = std::min(4 * a, h_top), span = std::log(b / a);
+    for (int j = 0; j < 8; ++j) {
+      double h = a * std::exp(span * 0.5 * (x[j] + 1)), r = R_b + h;
+      sum += 0.5 * span * w[j] * h * area(r) * rate(r) / (h * h * h);
+    }
+  }
+  return std::sqrt(h0 * sum / (2 * pi * pi));
+}
+
+double elliptic_factor(double R_x, double R_y) { return 2 * std::sqrt(R_x * R_y) / (R_x + R_y); }
+
+SqueezeFilm squeeze_film(const std::vector<FilmNode>& nodes, const SqueezeFilmInput& in) {
+  return squeeze_film(std::vector<FilmPart>{{&nodes}}, in);
+}
+
+SqueezeFilm squeeze_film(const std::vector<FilmPart>& parts, const SqueezeFilmInput& in) {
+  SqueezeFilm out;
+  const double h0 = std::max(in.h0_m, in.cutoff_m), top = in.h_top_m;
+  const double base = 0.5 * h0;
+  if (top <= base) return out;
+  std::vector<Bin> bins(static_cast<size_t>(kPerLn * std::log(top / base)) + 2);
+  for (const FilmPart& part : parts) bin_part(part, in, base, top, bins);
+  // The film's growth rate dA/dh over the whole bins in its top 20 % of gap (from the first
+  // bin edge above top / 1.25 to top), for the continuation beyond.
+  const double per = kPerLn;
+  const auto first = static_cast<size_t>(std::ceil(per * std::log(top / 1.25 / base)));
+  const double window = top - base * std::exp(static_cast<double>(first) / per);
+  double A_top = 0;
+  for (size_t i = first; i < bins.size(); ++i) A_top += bins[i].area;
+  const double growth = window > 0 ? A_top / window : 0;
+  // Pressures p(h) (in units of 3 mu v / pi): the continuation's, then upwards sums.
+  // The continuation's own area, s (h - top) beyond top, carries s^2 / 2 top; its pressure
+  // s / 2 top^2 acts on every node below.
+  double p_above = growth / (2 * top * top);
+  double force = growth * growth / (2 * top);
+  double shared = 0, shared_s = 0;
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+  for (auto it = bins.rbegin(); it != bins.rend(); ++it) {
+    if (it->area <= 0) continue;
+    double h = it->h(), q = it->area / (h * h * h), p = p_above + 0.5 * q;
+    force += p * it->area;  // = sum (A below + a / 2) a / h^3
+    shared += p * p * it->area;
+    shared_s += p * p * it->area_s;
+    centre += p * it->moment;
+    p_above += q;
+  }
+  if (force <= 0) return out;
+  double R2 = h0 * force / (2 * forces::kPi * forces::kPi);
+  out.shape_factor = shared > 0 ? shared_s / shared : 1;
+  out.axisymmetric_radius_m = std::sqrt(R2);
+  out.radius_m = std::sqrt(out.shape_factor * R2);
+  if (centre.norm() > 0) out.centre_direction = centre.normalized();
+  return out;
+}
+
+}  // namespace bubbledem
