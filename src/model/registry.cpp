@@ -255,7 +255,7 @@ std::vector<Key> build() {
                      "film forces: the paper's (R* at the closest point) or surface element "
                      "integration over the rounded hull (docs/surface_model.md)"));
   v.push_back(number("film.reuse_fraction", "", &P::film_reuse_fraction, 1,
-                     Range{0, 0.5, true, true},
+                     Range{0, 0.5, false, false},
                      "film.model = \"surface\": an integration is reused while the gap and the "
                      "pose move the local gaps by less than this fraction (0: every step)"));
   v.push_back(number("events.stable_alpha_rate_rad_s", "rad/s", &P::stable_alpha_rate_rad_s, 1,
