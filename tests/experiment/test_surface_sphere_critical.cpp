@@ -95,6 +95,9 @@ TEST_CASE("a finely tessellated sphere under the surface model has the analytic 
   INFO("phi_c: analytic sphere " << sphere.angle_deg << " deg (R_c " << sphere.offset_m
                                 << " m), tessellated (surface) " << faceted.angle_deg
                                 << " deg (R_c " << faceted.offset_m << " m)");
+  WARN("phi_c: analytic sphere " << sphere.angle_deg << " deg (R_c " << sphere.offset_m * 1e6
+                                 << " um), tessellated " << faceted.angle_deg << " deg (R_c "
+                                 << faceted.offset_m * 1e6 << " um), both under \"surface\"");
   CHECK(std::abs(faceted.angle_deg - sphere.angle_deg) < 0.3);
   // The band covers the path the closest point took (the particle does not turn).
   CHECK(faceted.angle_deg < 100);
