@@ -36,6 +36,7 @@ struct Params {
   // Shape and release.
   std::string shape = "sphere";  // "sphere", a shipped mesh name, or a mesh path
   double x0_m = 0;               // release offset along +x
+  double y0_m = 0;               // release offset along +y (the capture map's release plane)
   double release_height_bubble_radii = 3;  // z0 = this * R_b
   int posture = 0;                         // index into the default posture set
   // release.orientation_quat = [w, x, y, z]: overrides the posture when given (body -> world).
@@ -101,6 +102,11 @@ struct Params {
   // 0.25 um is about 0.03 deg of collision angle (dphi/dx0 ~ 0.13 deg/um for the sphere).
   double critical_tolerance_m = 0.25e-6;
   double critical_start_width_m = 8e-6;  // half-width of a bracket started from a guess
+  // The coarse scan of the release line before the bisections (docs/study.md): every
+  // transition between captured and not captured is bisected, so capture need not be
+  // monotonic in x0. Rounded to a whole number of tolerance steps; 0: no scan, bisection
+  // over the whole range assuming capture is monotonic (the paper's assumption).
+  double critical_scan_step_m = 10 * 1e-6;
   double collision_angle_tolerance_deg = 0.01;  // simulate --collision-angle-deg
 
   std::array<bool, kForceCount> forces_on{true, true, true, true, true,

@@ -44,19 +44,20 @@ struct Found {
   CriticalResult result;
 };
 
-// Posture k > first starts from the first posture's R_c (the study's rule), so the answers
-// do not depend on --jobs.
+// Without a scan (critical.scan_step_um = 0), posture k > first starts from the first
+// posture's R_c (the study's rule), so the answers do not depend on --jobs.
 std::vector<Found> search(const Params& base, const Shape& shape, const std::vector<int>& postures,
                           int jobs) {
   std::vector<Found> found(postures.size());
   std::vector<study::Task> tasks;
   for (size_t i = 0; i < postures.size(); ++i) {
-    std::optional<int> after = i == 0 ? std::nullopt : std::optional<int>(0);
-    tasks.push_back({after, false, [&, i] {
+    bool guessed = i > 0 && base.critical_scan_step_m == 0;
+    std::optional<int> after = guessed ? std::optional<int>(0) : std::nullopt;
+    tasks.push_back({after, false, [&, i, guessed] {
                        Params p = base;
                        p.posture = postures[i];
                        CriticalOptions o{std::nullopt, RerunTo::rest};
-                       if (i > 0) o.guess_m = found[0].result.offset_m;
+                       if (guessed) o.guess_m = found[0].result.offset_m;
                        found[i] = {postures[i], find_critical(p, shape, o)};
                      }});
   }
@@ -67,7 +68,8 @@ std::vector<Found> search(const Params& base, const Shape& shape, const std::vec
 nlohmann::json mean_and_std(const std::vector<nlohmann::json>& records, bool want_std) {
   nlohmann::json out;
   for (const char* key : {"critical_offset_um", "critical_angle_deg", "capture_probability",
-                          "critical_induction_time_ms", "verrelli_induction_time_ms"}) {
+                          "capture_probability_outer", "critical_induction_time_ms",
+                          "verrelli_induction_time_ms"}) {
     std::vector<double> v;
     for (const auto& r : records)
       if (r[key].is_number()) v.push_back(r[key].get<double>());
@@ -98,6 +100,9 @@ nlohmann::json critical_json(const Params& p, const Shape& shape, const std::vec
     j["std"] = mean_and_std(records, true);
     j["per_posture"] = per;
     j["trajectories"] = trajectories;
+    int non_monotonic = 0;
+    for (const auto& r : records) non_monotonic += r["monotonic"] == false;
+    j["non_monotonic_postures"] = non_monotonic;
   }
   j["shape"] = shape.name;
   j["sphericity"] = shape.sphericity();
@@ -107,15 +112,22 @@ nlohmann::json critical_json(const Params& p, const Shape& shape, const std::vec
   return j;
 }
 
+std::string transitions_text(const CriticalResult& c) {
+  if (!c.monotonic) return "monotonic assumed (no scan)";
+  std::string t;
+  for (const auto& x : c.transitions) t += fmt::format("{}{:.2f}", t.empty() ? "" : ", ", x.offset_m * 1e6);
+  return fmt::format("{}, transitions [{}] um", *c.monotonic ? "monotonic" : "NOT monotonic", t);
+}
+
 void print(const Found& f, const Shape& shape) {
   const CriticalResult& c = f.result;
-  std::printf("%s%s: R_c %.3f um (bracket %.3f..%.3f), phi_c %.3f deg, P_cap %.2f %%, tau_c %s "
-              "(Verrelli %.1f ms), %d trajectories\n",
+  std::printf("%s%s: R_c %.3f um (bracket %.3f..%.3f), phi_c %.3f deg, P_cap %.2f %% "
+              "((R_c/R_b)^2 %.2f %%), tau_c %s (Verrelli %.1f ms), %s, %d trajectories\n",
               shape.name.c_str(), shape.is_sphere ? "" : fmt::format(" posture {}", f.posture).c_str(),
               c.offset_m * 1e6, c.bracket_lo_m * 1e6, c.bracket_hi_m * 1e6, c.angle_deg,
-              c.capture_probability * 100,
+              c.capture_probability * 100, c.capture_probability_outer * 100,
               c.induction_time_s ? fmt::format("{:.1f} ms", *c.induction_time_s * 1e3).c_str() : "-",
-              c.verrelli_time_s * 1e3, c.trajectories);
+              c.verrelli_time_s * 1e3, transitions_text(c).c_str(), c.trajectories);
 }
 
 void run(const CriticalCli& cli) {
@@ -139,8 +151,10 @@ void run(const CriticalCli& cli) {
 void register_critical_command(CLI::App& app) {
   auto cli = std::make_shared<CriticalCli>();
   auto* cmd = app.add_subcommand(
-      "critical", "critical release offset R_c (um), collision angle phi_c (deg), capture "
-                  "probability P_cap = (R_c/R_b)^2 and induction time tau_c (ms)");
+      "critical", "critical release offset R_c (um, the outermost captured x0), collision angle "
+                  "phi_c (deg), capture probability (the captured area fraction along the "
+                  "release line, and the paper's (R_c/R_b)^2), every capture transition (um) "
+                  "and induction time tau_c (ms)");
   cli->run.add_to(*cmd);
   cmd->remove_option(cmd->get_option("--posture"));
   cmd->remove_option(cmd->get_option("--x0-um"));  // x0 is what the search finds

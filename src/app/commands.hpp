@@ -8,6 +8,7 @@ void register_simulate_command(CLI::App& app);
 void register_config_command(CLI::App& app);
 void register_shape_command(CLI::App& app);
 void register_critical_command(CLI::App& app);
+void register_capture_map_command(CLI::App& app);
 void register_study_command(CLI::App& app);
 void register_render_command(CLI::App& app);
 

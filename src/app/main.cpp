@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
   bubbledem::app::register_config_command(app);
   bubbledem::app::register_shape_command(app);
   bubbledem::app::register_critical_command(app);
+  bubbledem::app::register_capture_map_command(app);
   bubbledem::app::register_study_command(app);
   bubbledem::app::register_render_command(app);
   try {

@@ -1,98 +1,45 @@
-// The critical release offset by bisection (MODEL.md section 6).
+// The critical release offset: a scan of the release line, then bisection at every change
+// of outcome (MODEL.md section 6; docs/study.md).
 #include "bubbledem/experiment/critical.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
-#include <map>
-#include <string>
-#include <tuple>
 
 #include "bubbledem/error.hpp"
+#include "experiment/line_scan.hpp"
+#include "experiment/outcome_grid.hpp"
 
 namespace bubbledem {
 namespace {
-
-// Outcomes of the runs at x0 = k * grid, each run once, from the shared settled start.
-class OutcomeGrid {
- public:
-  OutcomeGrid(const Params& p, const Shape& shape)
-      : p_(p), shape_(shape), start_(settle_freely(p, shape)) {
-    p_.stop_at = StopAt::rupture;  // the outcome is known at D: attached particles stay attached
-    steps_ = start_.steps;
-  }
-  double x(long k) const { return static_cast<double>(k) * p_.critical_tolerance_m; }
-  bool captured(long k) {
-    auto it = outcome_.find(k);
-    if (it != outcome_.end()) return it->second;
-    Params q = p_;
-    q.x0_m = x(k);
-    TrajectoryResult r = run_trajectory(q, shape_, nullptr, &start_);
-    steps_ += r.steps - start_.steps;
-    ++runs_;
-    reason_[k] = r.end_reason;
-    reached_[k] = r.events.B.has_value();
-    return outcome_[k] = r.captured;
-  }
-  // How the run at x(k) ended ("passed", "D", "time_limit", ...).
-  const std::string& reason(long k) {
-    captured(k);
-    return reason_[k];
-  }
-  // Whether the run at x(k) reached the bubble (event B) at all.
-  bool reached(long k) {
-    captured(k);
-    return reached_[k];
-  }
-  // The trajectory at x(k) again, to E or to rest, for phi_c and tau_c.
-  TrajectoryResult rerun(long k, RerunTo to) {
-    Params q = p_;
-    q.x0_m = x(k);
-    q.stop_at = to == RerunTo::rest ? StopAt::rest : StopAt::stable_tpcl;
-    TrajectoryResult r = run_trajectory(q, shape_, nullptr, &start_);
-    steps_ += r.steps - start_.steps;
-    ++runs_;
-    return r;
-  }
-  int runs() const { return runs_; }
-  long steps() const { return steps_; }
-
- private:
-  Params p_;
-  const Shape& shape_;
-  SettledStart start_;
-  std::map<long, bool> outcome_;
-  std::map<long, std::string> reason_;
-  std::map<long, bool> reached_;
-  int runs_ = 0;
-  long steps_ = 0;
-};
 
 struct GridBracket {
   long lo, hi;
 };
 
-// Both ends of the whole range [0, R_b + R_circ] have one outcome. A particle that reaches
-// the bubble from x0 = 0 and passes it, or stays on its film to the time limit, is never
-// captured (R_c = 0); one captured even grazing it always is (R_c = R_b + R_circ). A run
-// that never reached the bubble is an error (the time limit is too short).
-std::pair<GridBracket, CriticalOutcome> uniform(OutcomeGrid& g, long k_max) {
+// Every scan point has one outcome. A particle that reaches the bubble from x0 = 0 and passes
+// it, or stays on its film to the time limit, is never captured (R_c = 0); one captured even
+// grazing it always is (R_c = R_b + R_circ). A run that never reached the bubble is an error
+// (the time limit is too short).
+LineScan uniform(OutcomeGrid& g) {
+  const long k_max = g.k_max();
   bool at_zero = g.captured(0), at_max = g.captured(k_max);
-  if (!at_zero && !at_max && g.reached(0))
-    return {{0, 0}, CriticalOutcome::never_captured};
-  if (at_zero && at_max) return {{k_max, k_max}, CriticalOutcome::always_captured};
+  if ((!at_zero && !at_max && g.run(0).reached) || (at_zero && at_max))
+    return LineScan{{}, at_zero, at_max, k_max};
   throw InputError(fmt::format(
       "critical offset: the outcomes at the ends of the bracket x0 = [0, {:.2f}] um do not "
       "differ as they must (captured at 0, not captured at R_b + R_circ): {} at 0 um (run "
       "ended: {}), {} at {:.2f} um (run ended: {})",
-      g.x(k_max) * 1e6, at_zero ? "captured" : "not captured", g.reason(0),
-      at_max ? "captured" : "not captured", g.x(k_max) * 1e6, g.reason(k_max)));
+      g.x(k_max) * 1e6, at_zero ? "captured" : "not captured", g.run(0).end_reason,
+      at_max ? "captured" : "not captured", g.x(k_max) * 1e6, g.run(k_max).end_reason));
 }
 
-// The starting bracket: the whole range, or around the guess, widened (doubling) until its
-// lower end is captured and its upper end is not; empty when the whole range has one outcome.
-std::optional<GridBracket> initial_bracket(OutcomeGrid& g, long k_max, const Params& p,
+// critical.scan_step_um = 0: the starting bracket, the whole range or around the guess,
+// widened (doubling) until its lower end is captured and its upper end is not; empty when the
+// whole range has one outcome.
+std::optional<GridBracket> initial_bracket(OutcomeGrid& g, const Params& p,
                                            const std::optional<double>& guess_m) {
+  const long k_max = g.k_max();
   if (!guess_m) {
     if (!g.captured(0) || g.captured(k_max)) return std::nullopt;
     return GridBracket{0, k_max};
@@ -112,6 +59,44 @@ std::optional<GridBracket> initial_bracket(OutcomeGrid& g, long k_max, const Par
   return b;
 }
 
+// The paper's search: one bisection, capture assumed to hold on [0, R_c] exactly.
+LineScan assume_monotonic(OutcomeGrid& g, const Params& p, const std::optional<double>& guess_m) {
+  std::optional<GridBracket> found = initial_bracket(g, p, guess_m);
+  if (!found) return uniform(g);
+  GridBracket b = *found;
+  while (b.hi - b.lo > 1) {
+    long mid = b.lo + (b.hi - b.lo) / 2;
+    (g.captured(mid) ? b.lo : b.hi) = mid;
+  }
+  return LineScan{{{b.lo, b.hi, true}}, true, false, g.k_max()};
+}
+
+LineScan search_line(OutcomeGrid& g, const Params& p, const CriticalOptions& opts) {
+  if (p.critical_scan_step_m == 0) return assume_monotonic(g, p, opts.guess_m);
+  LineScan s = scan_line(g, scan_cells(p));
+  return s.transitions.empty() ? uniform(g) : s;
+}
+
+CriticalOutcome outcome_of(const LineScan& s) {
+  if (!s.transitions.empty()) return CriticalOutcome::bracketed;
+  return s.captured_at_zero ? CriticalOutcome::always_captured : CriticalOutcome::never_captured;
+}
+
+// The transitions with phi and tau at their captured ends; the outermost captured one's
+// from the rerun at R_c, the others from a rerun to E.
+std::vector<CaptureTransition> transitions_of(OutcomeGrid& g, const LineScan& s, long k_c,
+                                              const TrajectoryResult& at_critical) {
+  std::vector<CaptureTransition> out;
+  for (const auto& t : s.transitions) {
+    long k = t.captured_k();
+    TrajectoryResult r = k == k_c ? TrajectoryResult{} : g.rerun(k, StopAt::stable_tpcl);
+    const TrajectoryResult& at = k == k_c ? at_critical : r;
+    out.push_back({g.x(k), g.x(t.lo), g.x(t.hi), t.capture_ends,
+                   at.collision_angle_deg().value_or(0), at.induction_time_s()});
+  }
+  return out;
+}
+
 }  // namespace
 
 double verrelli_induction_time_s(double terminal_velocity_m_s, double phi_deg, bool irregular) {
@@ -121,32 +106,33 @@ double verrelli_induction_time_s(double terminal_velocity_m_s, double phi_deg, b
 }
 
 CriticalResult find_critical(const Params& p, const Shape& shape, const CriticalOptions& opts) {
+  if (p.y0_m != 0)
+    throw InputError(fmt::format("critical offset: release.y0_um = {} um: the search runs along "
+                                 "the +x axis (y0 = 0); `capture-map` covers the release plane",
+                                 p.y0_m * 1e6));
   OutcomeGrid g(p, shape);
-  long k_max = std::lround(
-      std::ceil((p.bubble_radius_m + shape.circumscribed_radius_m) / p.critical_tolerance_m));
-  std::optional<GridBracket> found = initial_bracket(g, k_max, p, opts.guess_m);
+  LineScan s = search_line(g, p, opts);
   CriticalResult c;
-  GridBracket b{0, 0};
-  if (found) {
-    b = *found;
-    while (b.hi - b.lo > 1) {
-      long mid = b.lo + (b.hi - b.lo) / 2;
-      (g.captured(mid) ? b.lo : b.hi) = mid;
-    }
-  } else {
-    std::tie(b, c.outcome) = uniform(g, k_max);
-  }
-  c.at_critical = g.rerun(b.lo, opts.rerun_to);
-  c.offset_m = g.x(b.lo);
-  c.bracket_lo_m = g.x(b.lo);
-  c.bracket_hi_m = g.x(b.hi);
+  c.outcome = outcome_of(s);
+  long k_c = outermost_captured(s).value_or(0);
+  c.at_critical = g.rerun(k_c, opts.rerun_to == RerunTo::rest ? StopAt::rest : StopAt::stable_tpcl);
+  c.offset_m = g.x(k_c);
+  c.bracket_lo_m = c.bracket_hi_m = c.offset_m;
+  for (const auto& t : s.transitions)
+    if (t.capture_ends && t.lo == k_c) c.bracket_lo_m = g.x(t.lo), c.bracket_hi_m = g.x(t.hi);
+  c.transitions = transitions_of(g, s, k_c, c.at_critical);
   c.angle_deg = c.at_critical.collision_angle_deg().value_or(0);
   double ratio = c.offset_m / p.bubble_radius_m;
-  c.capture_probability = ratio * ratio;  // [17], and P_cap = P_c with P_a = 1, P_d = 0 [16]
+  c.capture_probability_outer = ratio * ratio;  // [17], and P_cap = P_c with P_a = 1, P_d = 0 [16]
+  c.capture_probability = captured_area_fraction(s, g.grid_m(), p.bubble_radius_m);
+  if (p.critical_scan_step_m > 0) {
+    c.monotonic = is_monotonic(s);
+    c.scan_step_m = static_cast<double>(scan_cells(p)) * p.critical_tolerance_m;
+  }
   c.induction_time_s = c.at_critical.induction_time_s();
   c.verrelli_time_s = verrelli_induction_time_s(c.at_critical.terminal_velocity_m_s, c.angle_deg,
                                                 !shape.is_sphere);
-  c.trajectories = g.runs();
+  c.trajectories = g.trajectories();
   c.steps = g.steps();
   return c;
 }

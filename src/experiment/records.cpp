@@ -79,6 +79,27 @@ nlohmann::json event_fields(const TrajectoryResult& r) {
           {"rotation_D_to_E_deg", rotation_D_to_E_deg(e)}};
 }
 
+nlohmann::json ms_or_null(const std::optional<double>& t_s) {
+  return t_s ? nlohmann::json(*t_s * 1e3) : nlohmann::json(nullptr);
+}
+
+// Every boundary between captured and not captured offsets, inner to outer.
+void transition_fields(nlohmann::json& j, const CriticalResult& c) {
+  nlohmann::json offsets = nlohmann::json::array(), all = nlohmann::json::array();
+  for (const auto& t : c.transitions) {
+    offsets.push_back(t.offset_m * 1e6);
+    all.push_back({{"offset_um", t.offset_m * 1e6},
+                   {"bracket_um", {t.bracket_lo_m * 1e6, t.bracket_hi_m * 1e6}},
+                   {"capture", t.capture_ends ? "ends" : "begins"},
+                   {"collision_angle_deg", t.angle_deg},
+                   {"induction_time_ms", ms_or_null(t.induction_time_s)}});
+  }
+  j["transitions_um"] = offsets;
+  j["transitions"] = all;
+  j["monotonic"] = c.monotonic ? nlohmann::json(*c.monotonic) : nlohmann::json(nullptr);
+  j["scan_step_um"] = c.scan_step_m * 1e6;
+}
+
 }  // namespace
 
 nlohmann::json critical_record(const CriticalResult& c) {
@@ -90,9 +111,10 @@ nlohmann::json critical_record(const CriticalResult& c) {
                                                                 : "always_captured";
   j["critical_angle_deg"] = c.angle_deg;
   j["capture_probability"] = c.capture_probability;
-  j["critical_induction_time_ms"] =
-      c.induction_time_s ? nlohmann::json(*c.induction_time_s * 1e3) : nlohmann::json(nullptr);
+  j["capture_probability_outer"] = c.capture_probability_outer;
+  j["critical_induction_time_ms"] = ms_or_null(c.induction_time_s);
   j["verrelli_induction_time_ms"] = c.verrelli_time_s * 1e3;
+  transition_fields(j, c);
   j["trajectories"] = c.trajectories;
   j["steps"] = c.steps;
   return j;

@@ -10,6 +10,7 @@
 #include <optional>
 
 #include "experiment/paper_reference.hpp"
+#include "experiment/report_line.hpp"
 #include "experiment/report_models.hpp"
 
 namespace bubbledem::study {
@@ -158,13 +159,33 @@ std::string angle_section(const Lookup& L) {
          "the 51.12°–57.73° it gives for a–f at 55.4° (MODEL.md section 9, item 10).\n\n";
 }
 
+// Which capture probability the comparisons use, and how far the other one is.
+std::string probability_note(const Lookup& L) {
+  int n = 0, checked = 0, non_monotonic = 0;
+  double gap = 0;
+  for (const auto& g : L.groups)
+    n += g.capture_percent.n, checked += g.monotonic_checked, non_monotonic += g.non_monotonic,
+        gap = std::max(gap, std::abs(g.capture_percent.mean - g.capture_outer_percent.mean));
+  if (checked < n)
+    return "P_cap here is (R_c/R_b)²: with `critical.scan_step_um = 0` the search assumes, as "
+           "the paper does, that capture holds exactly on [0, R_c], and does not check it.\n\n";
+  return fmt::format(
+      "P_cap here, and everywhere else in this report, is `capture_probability`: the captured "
+      "area fraction of the release plane along the release line, ∫c(x₀) 2πx₀ dx₀ / (πR_b²). "
+      "The paper's formula (R_c/R_b)² (`capture_probability_outer`, R_c the outermost captured "
+      "offset) is the same number when capture holds exactly on [0, R_c], as the paper assumes; "
+      "here {} of the {} postures compared are not captured that way, and the group means of "
+      "the two differ by at most {:.2f} points (see \"Capture along the release line\").\n\n",
+      non_monotonic, n, gap);
+}
+
 std::string probability_section(const Lookup& L) {
   Table t;
   t.row("P_cap of irregular-a at 55.4° (%)", paper::kPA_55, L.get("irregular-a", 55.4, kP));
   t.row("P_cap of irregular-f at 55.4° (%)", paper::kPF_55, L.get("irregular-f", 55.4, kP));
   drop_rows(t, L, "P_cap(35.6°) − P_cap(85.7°) (points)", paper::kPDropSphere, paper::kPDrop, kP);
   theta_rows(t, L, "mean(a–f) − sphere P_cap (points)", paper::kPIrregularMinusSphere, kP, false);
-  return "## Capture probability P_cap = P_c = (R_c/R_b)² (%)\n\n" + t.text + "\n";
+  return "## Capture probability P_cap (%)\n\n" + t.text + "\n" + probability_note(L);
 }
 
 // How long D-E lasts in our runs, and how fast the particle still is at E.
@@ -485,6 +506,7 @@ std::string study_report(const Study& s, const std::vector<Case>& cases,
   return header(s, cases, case_records) + results_table(s, groups) + velocity_section(case_records) +
          angle_section(L) + probability_section(L) + induction_section(L, case_records) +
          figure7_section(s, cases, case_records, collision_records) + findings_section(L) +
+         release_line_section(s, groups) +
          further_axis_sections(s, cases, case_records, groups) + differences_note() + figures_section(s);
 }
 

@@ -66,7 +66,9 @@ std::vector<Case> enumerate_cases(const Study& s) {
   expand(s, 0, labels, s.base, 0, out);
   std::map<std::string, int> ids;
   for (const auto& c : out) ids[c.id] = c.index;
-  for (auto& c : out) c.guess_from = neighbour(s, c, ids);
+  // With a scan (critical.scan_step_um > 0) a guess would not save a run: cases are independent.
+  for (auto& c : out)
+    if (c.params.critical_scan_step_m == 0) c.guess_from = neighbour(s, c, ids);
   return out;
 }
 

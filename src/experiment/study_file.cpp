@@ -19,7 +19,8 @@ namespace {
 
 // Set by the axes or by the search itself; a study file may not fix them.
 const std::set<std::string> kReserved = {"shape.name", "chemistry.contact_angle_deg",
-                                         "release.posture", "release.x0_um", "run.stop_at"};
+                                         "release.posture", "release.x0_um", "release.y0_um",
+                                         "run.stop_at"};
 std::set<std::string> study_keys() {
   std::set<std::string> k = {"name", "collision_runs"};
   for (const auto& d : axis_definitions()) k.insert(d.name);

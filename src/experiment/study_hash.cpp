@@ -10,7 +10,7 @@ namespace bubbledem::study {
 namespace {
 
 // Bump when the search or the records change in a way that makes old journals wrong.
-constexpr const char* kAlgorithm = "grid-bisection-1";
+constexpr const char* kAlgorithm = "scan-bisection-2";
 
 nlohmann::json shape_json(const Shape& sh) {
   return {{"name", sh.name},

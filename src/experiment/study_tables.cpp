@@ -23,6 +23,17 @@ double value_or(const nlohmann::json& v, double fallback) {
   return v.is_number() ? v.get<double>() : fallback;
 }
 
+// The transitions as one CSV cell, inner to outer: "112.250;330.500".
+std::string offsets_cell(const nlohmann::json& offsets) {
+  std::string out;
+  for (const auto& x : offsets) out += (out.empty() ? "" : ";") + num(x, 3);
+  return out;
+}
+
+std::string bool_cell(const nlohmann::json& v) {
+  return v.is_boolean() ? (v.get<bool>() ? "true" : "false") : "";
+}
+
 std::string posture_columns(const std::string& label) {
   if (label.empty()) return ",";
   int i = std::stoi(label);
@@ -71,13 +82,18 @@ std::vector<Group> group_cases(const Study& s, const std::vector<Case>& cases,
                                const std::vector<nlohmann::json>& records) {
   std::vector<Group> groups;
   std::map<std::vector<std::string>, size_t> index;
-  std::vector<std::array<std::vector<double>, 6>> values;
+  std::vector<std::array<std::vector<double>, 7>> values;
   for (const auto& c : cases) {
     std::vector<std::string> key = c.labels;
     key[s.axis_index("posture")] = "";
     auto [it, fresh] = index.emplace(key, groups.size());
     if (fresh) {
-      groups.push_back({key, c.shape, std::stod(c.labels[s.axis_index("theta_deg")]), {}, {}, {}, {}, {}, {}, 5});
+      Group g;
+      g.labels = key;
+      g.shape = c.shape;
+      g.theta_deg = std::stod(c.labels[s.axis_index("theta_deg")]);
+      g.min_stages_seen = 5;
+      groups.push_back(g);
       values.emplace_back();
     }
     const nlohmann::json& r = records[c.index];
@@ -88,14 +104,20 @@ std::vector<Group> group_cases(const Study& s, const std::vector<Case>& cases,
     v[3].push_back(r["verrelli_induction_time_ms"].get<double>());
     v[4].push_back(r["critical_offset_um"].get<double>());
     v[5].push_back(value_or(r["rotation_D_to_E_deg"], 0));
+    double outer = r["capture_probability_outer"].get<double>() * 100;
+    v[6].push_back(outer);
     Group& g = groups[it->second];
     g.min_stages_seen = std::min(g.min_stages_seen, r["stages_seen"].get<int>());
+    g.monotonic_checked += r["monotonic"].is_boolean();
+    g.non_monotonic += r["monotonic"] == false;
+    g.max_capture_gap_percent = std::max(g.max_capture_gap_percent, std::abs(v[1].back() - outer));
   }
   for (size_t i = 0; i < groups.size(); ++i) {
     Group& g = groups[i];
     auto& v = values[i];
     add(g.angle_deg, v[0]), add(g.capture_percent, v[1]), add(g.induction_ms, v[2]);
     add(g.verrelli_ms, v[3]), add(g.offset_um, v[4]), add(g.rotation_deg, v[5]);
+    add(g.capture_outer_percent, v[6]);
   }
   return groups;
 }
@@ -104,20 +126,23 @@ std::string study_csv(const Study& s, const std::vector<Case>& cases,
                       const std::vector<nlohmann::json>& records) {
   std::string out = "case," + axes_header(s) +
                     "critical_offset_um,bracket_low_um,bracket_high_um,critical_angle_deg,"
-                    "capture_probability_percent,critical_induction_time_ms,"
+                    "capture_probability_percent,capture_probability_outer_percent,"
+                    "critical_induction_time_ms,"
                     "verrelli_induction_time_ms,terminal_velocity_mm_s,speed_at_collision_mm_s,"
                     "speed_at_D_mm_s,speed_at_E_mm_s,rotation_D_to_E_deg,stages_seen,"
-                    "trajectories,steps\n";
+                    "monotonic,transitions_um,trajectories,steps\n";
   for (const auto& c : cases) {
     const nlohmann::json& r = records[c.index];
     out += c.id + "," + axes_row(s, c.labels, c.shape) + num(r["critical_offset_um"], 3) + "," +
            num(r["bracket_um"][0], 3) + "," + num(r["bracket_um"][1], 3) + "," +
            num(r["critical_angle_deg"], 3) + "," +
            num(r["capture_probability"].get<double>() * 100, 3) + "," +
+           num(r["capture_probability_outer"].get<double>() * 100, 3) + "," +
            num(r["critical_induction_time_ms"], 3) + "," + num(r["verrelli_induction_time_ms"], 3) +
            "," + num(r["terminal_velocity_mm_s"], 3) + "," + num(r["speed_at_collision_mm_s"], 3) +
            "," + num(r["speed_at_D_mm_s"], 3) + "," + num(r["speed_at_E_mm_s"], 3) + "," +
            num(r["rotation_D_to_E_deg"], 2) + "," + num(r["stages_seen"], 0) + "," +
+           bool_cell(r["monotonic"]) + "," + offsets_cell(r["transitions_um"]) + "," +
            num(r["trajectories"], 0) + "," + num(r["steps"], 0) + "\n";
   }
   return out;
@@ -129,7 +154,9 @@ std::string summary_csv(const Study& s, const std::vector<Group>& groups) {
     if (s.axes[a].def.column != "posture") out += s.axes[a].def.column + (a == 0 ? ",sphericity," : ",");
   out += "postures,critical_offset_mean_um,critical_offset_std_um,critical_angle_mean_deg,"
          "critical_angle_std_deg,capture_probability_mean_percent,"
-         "capture_probability_std_percent,critical_induction_time_mean_ms,"
+         "capture_probability_std_percent,capture_probability_outer_mean_percent,"
+         "capture_probability_outer_std_percent,non_monotonic_postures,"
+         "critical_induction_time_mean_ms,"
          "critical_induction_time_std_ms,verrelli_induction_time_mean_ms,"
          "rotation_D_to_E_mean_deg\n";
   for (const auto& g : groups) {
@@ -137,9 +164,11 @@ std::string summary_csv(const Study& s, const std::vector<Group>& groups) {
       if (s.axes[a].def.column != "posture")
         out += a == 0 ? fmt::format("{},{},", g.labels[a], num(s.shapes[g.shape].sphericity(), 4))
                       : g.labels[a] + ",";
-    out += fmt::format("{},{},{},{},{},{},{},{},{},{},{}\n", g.angle_deg.n, num(g.offset_um.mean, 3),
-                       num(g.offset_um.std, 3), num(g.angle_deg.mean, 3), num(g.angle_deg.std, 3),
-                       num(g.capture_percent.mean, 3), num(g.capture_percent.std, 3),
+    out += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", g.angle_deg.n,
+                       num(g.offset_um.mean, 3), num(g.offset_um.std, 3), num(g.angle_deg.mean, 3),
+                       num(g.angle_deg.std, 3), num(g.capture_percent.mean, 3),
+                       num(g.capture_percent.std, 3), num(g.capture_outer_percent.mean, 3),
+                       num(g.capture_outer_percent.std, 3), g.non_monotonic,
                        num(g.induction_ms.mean, 3), num(g.induction_ms.std, 3),
                        num(g.verrelli_ms.mean, 3), num(g.rotation_deg.mean, 2));
   }

@@ -69,7 +69,7 @@ Eigen::Quaterniond release_orientation(const Params& p, const Shape& shape) {
 namespace {
 
 Eigen::Vector3d release_point(const Params& p) {
-  return {p.x0_m, 0, p.release_height_bubble_radii * p.bubble_radius_m};
+  return {p.x0_m, p.y0_m, p.release_height_bubble_radii * p.bubble_radius_m};
 }
 
 // Appends s to the decimated samples when it reaches the next sampling time.
@@ -84,7 +84,7 @@ void decimate(std::vector<Sample>& out, const Sample& s, double interval, double
 SettledStart settle_freely(const Params& params, const Shape& shape) {
   Params p = params;
   resolve_chemistry(p);
-  p.x0_m = 0;
+  p.x0_m = p.y0_m = 0;
   Simulation sim(p, shape, release_orientation(p, shape), release_point(p));
   double z_stop = p.bubble_radius_m + sim.derived().h_L + 2 * shape.circumscribed_radius_m;
   SettledStart out;
@@ -114,7 +114,7 @@ TrajectoryResult run_trajectory(const Params& params, const Shape& shape,
   Simulation sim(p, shape, release_orientation(p, shape), release_point(p));
   StageDetector det(sim.derived().h_L, p.stable_alpha_rate_rad_s, p.stable_duration_s);
   if (start) {
-    Eigen::Vector3d shift(p.x0_m, 0, 0);
+    Eigen::Vector3d shift(p.x0_m, p.y0_m, 0);
     for (Sample s : start->samples) r.samples.push_back((s.x += shift, s));
     Sample last = start->last;
     last.x += shift;

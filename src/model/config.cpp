@@ -75,9 +75,11 @@ void validate(const Params& p) {
   if (p.min_dt_s > p.max_dt_s)
     throw InputError("numerics.min_dt_s (" + std::to_string(p.min_dt_s) +
                      " s) must not exceed numerics.max_dt_s (" + std::to_string(p.max_dt_s) + " s)");
-  if (p.x0_m > 10 * p.bubble_radius_m)
-    throw InputError("release.x0_um = " + std::to_string(p.x0_m * 1e6) +
-                     " um is beyond 10 bubble radii: the particle cannot reach the bubble");
+  if (std::hypot(p.x0_m, p.y0_m) > 10 * p.bubble_radius_m)
+    throw InputError("release.x0_um, release.y0_um = " + std::to_string(p.x0_m * 1e6) + ", " +
+                     std::to_string(p.y0_m * 1e6) +
+                     " um is beyond 10 bubble radii off the axis: the particle cannot reach the "
+                     "bubble");
   if (p.release_height_bubble_radii * p.bubble_radius_m <
       p.bubble_radius_m + p.particle_diameter_m * (1 + p.lubrication_range_diameters))
     throw InputError("release.height_bubble_radii: the release point must be above the bubble's "

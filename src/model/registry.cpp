@@ -204,8 +204,11 @@ std::vector<Key> build() {
   using P = Params;
   std::vector<Key> v;
   v.push_back(shape_key());
-  v.push_back(number("release.x0_um", "um", &P::x0_m, 1e-6, kNonNegative,
+  v.push_back(number("release.x0_um", "um", &P::x0_m, 1e-6, kAny,
                      "horizontal release offset of the centre of mass along +x"));
+  v.push_back(number("release.y0_um", "um", &P::y0_m, 1e-6, kAny,
+                     "horizontal release offset of the centre of mass along +y (capture-map "
+                     "points; critical and study search along +x with y0 = 0)"));
   v.push_back(number("release.height_bubble_radii", "R_b", &P::release_height_bubble_radii, 1,
                      Range{1, kInf, true, true}, "release height z0 of the centre of mass"));
   v.push_back(posture_key());
@@ -291,7 +294,12 @@ std::vector<Key> build() {
   v.push_back(number("critical.tolerance_um", "um", &P::critical_tolerance_m, 1e-6, kPositive,
                      "critical offset R_c: width of the final bisection bracket (grid step)"));
   v.push_back(number("critical.start_width_um", "um", &P::critical_start_width_m, 1e-6,
-                     kPositive, "half-width of a bracket started from a neighbouring case's R_c"));
+                     kPositive, "critical.scan_step_um = 0 only: half-width of a bracket "
+                     "started from a neighbouring case's R_c"));
+  v.push_back(number("critical.scan_step_um", "um", &P::critical_scan_step_m, 1e-6, kNonNegative,
+                     "step of the scan of x0 before bisecting every capture transition "
+                     "(rounded to whole tolerance steps; 0: no scan, bisection assuming capture "
+                     "is monotonic in x0)"));
   v.push_back(number("critical.angle_tolerance_deg", "deg", &P::collision_angle_tolerance_deg, 1,
                      kPositive, "simulate --collision-angle-deg: accepted error of phi"));
   for (int i = 0; i < kForceCount; ++i) v.push_back(force_switch(static_cast<Force>(i)));

@@ -88,6 +88,7 @@ TEST_CASE("a finely tessellated sphere under the surface model has the sphere's 
   surface.film_model = FilmModel::surface;
   surface.edge_radius_m = 0;
   surface.release_orientation_wxyz = std::array<double, 4>{1, 0, 0, 0};
+  surface.critical_scan_step_m = 0;  // one bisection from the sphere's R_c (both monotonic)
   CriticalOptions opts;
   opts.guess_m = sphere.offset_m;
   CriticalResult faceted = find_critical(surface, facets, opts);

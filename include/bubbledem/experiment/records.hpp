@@ -9,9 +9,11 @@
 
 namespace bubbledem::study {
 
-// critical_offset_um, bracket_um, critical_angle_deg, capture_probability,
-// critical_induction_time_ms, verrelli_induction_time_ms, speeds, event times,
-// stages_seen, rotation_D_to_E_deg, trajectories, steps.
+// critical_offset_um, bracket_um, critical_angle_deg, capture_probability (the captured area
+// fraction), capture_probability_outer ((R_c/R_b)^2), critical_induction_time_ms,
+// verrelli_induction_time_ms, transitions_um, transitions (offset, bracket, phi and tau at
+// each), monotonic, scan_step_um, speeds, event times, stages_seen, rotation_D_to_E_deg,
+// trajectories, steps.
 nlohmann::json critical_record(const CriticalResult& c);
 
 // A run at a wanted collision angle (Figure 7): x0, phi, outcome, speeds at the events, the

@@ -75,9 +75,10 @@ struct Case {
   std::optional<int> guess_from;    // the case whose R_c starts this one's bracket
 };
 
-// The cases in a fixed order (axes outermost first). A case's bracket starts from the first
-// posture's answer (same shape and angle), and the first posture's from the sphere's: a
-// fixed dependency, so results do not depend on scheduling.
+// The cases in a fixed order (axes outermost first). With critical.scan_step_um = 0 (no scan)
+// a case's bracket starts from the first posture's answer (same shape and angle), and the
+// first posture's from the sphere's: a fixed dependency, so results do not depend on
+// scheduling. With a scan the cases are independent.
 std::vector<Case> enumerate_cases(const Study& s);
 
 // Parameters of a collision run: base, shape, angle.

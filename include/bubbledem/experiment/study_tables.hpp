@@ -21,7 +21,11 @@ struct Group {
   int shape = 0;
   double theta_deg = 0;
   Stat angle_deg, capture_percent, induction_ms, verrelli_ms, offset_um, rotation_deg;
+  Stat capture_outer_percent;   // (R_c/R_b)^2; capture_percent is the captured area fraction
   int min_stages_seen = 0;
+  int monotonic_checked = 0;    // postures scanned (critical.scan_step_um > 0)
+  int non_monotonic = 0;        // postures whose capture is not exactly [0, R_c]
+  double max_capture_gap_percent = 0;  // largest |capture - capture_outer| over the postures
 };
 std::vector<Group> group_cases(const Study& s, const std::vector<Case>& cases,
                                const std::vector<nlohmann::json>& records);

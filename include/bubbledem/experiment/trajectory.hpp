@@ -53,14 +53,14 @@ using ProgressFn = std::function<void(double t_s, int stage_guess)>;
 // so a search over x0 can compute it once: released at x0 = 0, down to a height from which
 // no offset can be within the lubrication range yet, z = R_b + h_L + 2 R_circ.
 struct SettledStart {
-  std::vector<Sample> samples;  // at x0 = 0, to be shifted by x0
+  std::vector<Sample> samples;  // at x0 = y0 = 0, to be shifted by (x0, y0)
   Sample last;
   long steps = 0;
   double max_speed_m_s = 0;
 };
 SettledStart settle_freely(const Params& p, const Shape& shape);
 
-// Runs from release (or from `start`, shifted to p.x0_m) to the end rule. Throws
+// Runs from release (or from `start`, shifted to (p.x0_m, p.y0_m)) to the end rule. Throws
 // SimulationError on a non-finite state.
 TrajectoryResult run_trajectory(const Params& p, const Shape& shape,
                                 const ProgressFn& progress = nullptr,

@@ -1,0 +1,151 @@
+// Capture along the release line as intervals (critical.hpp, docs/study.md): the scan and the
+// bisection at every transition, against today's single bisection on the monotonic sphere
+// and against a brute-force scan on a case captured in more than one interval.
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "bubbledem/experiment/critical.hpp"
+
+using namespace bubbledem;
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+Params at_55(double tolerance_um, double scan_step_um) {
+  Params p;
+  p.contact_angle_rad = 55.4 * kPi / 180;
+  p.critical_tolerance_m = tolerance_um * 1e-6;
+  p.critical_scan_step_m = scan_step_um * 1e-6;
+  resolve_chemistry(p);
+  return p;
+}
+
+// THE non-monotonic case, in one place. No posture of the paper's film model was found
+// captured in more than one interval (docs/study.md: all 73 cases at 55.4 deg and the cube
+// at three angles, scanned every 2 um), so this is the surface model's irregular-a posture 9
+// at 55.4 deg (captured on about [13, 120], [412, 437] and [520, 541] um with the default
+// settings). If a change of that model removes its extra intervals, pick another posture
+// from a study's study.csv (column monotonic = false).
+struct Case {
+  const char* shape = "irregular-a";
+  int posture = 9;
+  FilmModel film = FilmModel::surface;
+};
+
+Params non_monotonic_params(double tolerance_um, double scan_step_um) {
+  Params p = at_55(tolerance_um, scan_step_um);
+  Case c;
+  p.shape = c.shape;
+  p.posture = c.posture;
+  p.film_model = c.film;
+  return p;
+}
+
+// A brute-force outcome, computed without the search: a whole run from release to rupture.
+bool captured_at(Params p, const Shape& shape, double x0_m) {
+  p.x0_m = x0_m;
+  p.stop_at = StopAt::rupture;
+  return run_trajectory(p, shape).captured;
+}
+
+struct Brute {
+  std::vector<double> x;  // increasing
+  std::vector<bool> captured;
+};
+
+// The captured area fraction of a brute-force sample, each boundary halfway between two
+// neighbouring samples of different outcome.
+double area_fraction(const Brute& b, double R_b) {
+  double sum = 0, start = 0;
+  bool inside = b.captured.front();
+  for (size_t i = 1; i < b.x.size(); ++i) {
+    if (b.captured[i] == inside) continue;
+    double edge = 0.5 * (b.x[i - 1] + b.x[i]);
+    if (inside) sum += (edge * edge - start * start) / (R_b * R_b);
+    start = edge, inside = b.captured[i];
+  }
+  if (inside) sum += (b.x.back() * b.x.back() - start * start) / (R_b * R_b);
+  return sum;
+}
+
+}  // namespace
+
+TEST_CASE("the sphere is captured on [0, R_c]: both probabilities are the single bisection's "
+          "(R_c/R_b)^2",
+          "[critical][line]") {
+  Shape sphere = make_sphere(100e-6);
+  CriticalResult scanned = find_critical(at_55(2, 10), sphere);
+  CriticalResult bisected = find_critical(at_55(2, 0), sphere);  // the search before the scan
+  REQUIRE(scanned.monotonic);
+  CHECK(*scanned.monotonic);
+  CHECK_FALSE(bisected.monotonic);  // not checked without a scan
+  CHECK(scanned.offset_m == bisected.offset_m);
+  CHECK(scanned.angle_deg == bisected.angle_deg);
+  double ratio = bisected.offset_m / 500e-6;
+  CHECK(bisected.capture_probability == ratio * ratio);
+  CHECK(scanned.capture_probability == bisected.capture_probability);
+  CHECK(scanned.capture_probability_outer == bisected.capture_probability);
+  REQUIRE(scanned.transitions.size() == 1);
+  CHECK(scanned.transitions[0].capture_ends);
+  CHECK(scanned.transitions[0].offset_m == scanned.offset_m);
+  CHECK(scanned.transitions[0].angle_deg == scanned.angle_deg);
+  CHECK(scanned.scan_step_m == Approx(10e-6));
+  CHECK(scanned.trajectories > bisected.trajectories);
+}
+
+TEST_CASE("a posture captured in several intervals: every transition and the captured area "
+          "fraction against a brute-force scan",
+          "[critical][line][surface]") {
+  const double tol_um = 1, step_um = 10;
+  Params p = non_monotonic_params(tol_um, step_um);
+  Shape shape = resolve_shape(p.shape, p.particle_diameter_m);
+  CriticalResult c = find_critical(p, shape);
+  REQUIRE(c.monotonic);
+  CHECK_FALSE(*c.monotonic);
+  REQUIRE(c.transitions.size() >= 2);
+  CHECK(c.capture_probability < c.capture_probability_outer);
+
+  // The brute force runs at offsets the search never ran: every 10 um halfway between its
+  // scan points (5, 15, ... um) over the whole line, and every 1 um within 4 um of each
+  // transition it reports (the grid points there are 1 um apart too, but these runs start
+  // from release, without the search's shared free-settling prefix). Away from the
+  // transitions it thus checks the search's intervals at 10 um, near them at 1 um.
+  Brute b;
+  const double end_um = std::ceil((500 + shape.circumscribed_radius_m * 1e6) / tol_um) * tol_um;
+  std::vector<double> xs;
+  for (double x = 5; x < end_um; x += 10) xs.push_back(x);
+  for (const auto& t : c.transitions)
+    for (double d = -4; d <= 4; d += 1) xs.push_back(t.bracket_lo_m * 1e6 + 0.5 + d);
+  std::sort(xs.begin(), xs.end());
+  for (double x : xs) {
+    if (x < 0 || x > end_um) continue;
+    b.x.push_back(x * 1e-6);
+    b.captured.push_back(captured_at(p, shape, x * 1e-6));
+  }
+  std::vector<double> brute_edges;
+  for (size_t i = 1; i < b.x.size(); ++i)
+    if (b.captured[i] != b.captured[i - 1]) brute_edges.push_back(0.5 * (b.x[i - 1] + b.x[i]));
+  INFO("search: " << c.transitions.size() << " transitions, P " << c.capture_probability
+                  << ", outer " << c.capture_probability_outer);
+  REQUIRE(brute_edges.size() == c.transitions.size());
+  for (size_t i = 0; i < brute_edges.size(); ++i) {
+    const auto& t = c.transitions[i];
+    double boundary = 0.5 * (t.bracket_lo_m + t.bracket_hi_m);  // the search's, to tol / 2
+    INFO("transition " << i << ": search " << boundary * 1e6 << " um, brute force "
+                       << brute_edges[i] * 1e6 << " um");
+    CHECK(std::abs(boundary - brute_edges[i]) <= tol_um * 1e-6);
+    CHECK(t.bracket_hi_m - t.bracket_lo_m == Approx(tol_um * 1e-6));
+    CHECK(t.offset_m == (t.capture_ends ? t.bracket_lo_m : t.bracket_hi_m));
+  }
+  CHECK(std::abs(c.capture_probability - area_fraction(b, p.bubble_radius_m)) < 0.01);
+}
+
+TEST_CASE("critical refuses a release line off the x axis", "[critical][line]") {
+  Params p = at_55(20, 0);
+  p.y0_m = 5e-6;
+  CHECK_THROWS_WITH(find_critical(p, make_sphere(100e-6)), Catch::Matchers::Contains("release.y0_um"));
+}
