@@ -26,13 +26,13 @@ Params at_55(double tolerance_um, double scan_step_um) {
 
 // THE non-monotonic case, in one place. No posture of the paper's film model was found
 // captured in more than one interval (docs/study.md: all 73 cases at 55.4 deg and the cube
-// at three angles, scanned every 2 um), so this is the surface model's irregular-a posture 9
-// at 55.4 deg (captured on about [13, 120], [412, 437] and [520, 541] um with the default
-// settings). If a change of that model removes its extra intervals, pick another posture
-// from a study's study.csv (column monotonic = false).
+// at three angles, scanned every 2 um), so this is the surface model's irregular-a posture 5
+// at 55.4 deg (captured on about [0, 325], [398, 457] and [482, 543] um with the default
+// settings; mostly captured, so its runs are short). If a change of that model removes its
+// extra intervals, pick another posture from a study's study.csv (monotonic = false).
 struct Case {
   const char* shape = "irregular-a";
-  int posture = 9;
+  int posture = 5;
   FilmModel film = FilmModel::surface;
 };
 
@@ -100,7 +100,7 @@ TEST_CASE("the sphere is captured on [0, R_c]: both probabilities are the single
 TEST_CASE("a posture captured in several intervals: every transition and the captured area "
           "fraction against a brute-force scan",
           "[critical][line][surface]") {
-  const double tol_um = 1, step_um = 10;
+  const double tol_um = 0.5, step_um = 10;
   Params p = non_monotonic_params(tol_um, step_um);
   Shape shape = resolve_shape(p.shape, p.particle_diameter_m);
   CriticalResult c = find_critical(p, shape);
@@ -109,17 +109,17 @@ TEST_CASE("a posture captured in several intervals: every transition and the cap
   REQUIRE(c.transitions.size() >= 2);
   CHECK(c.capture_probability < c.capture_probability_outer);
 
-  // The brute force runs at offsets the search never ran: every 10 um halfway between its
-  // scan points (5, 15, ... um) over the whole line, and every 1 um within 4 um of each
-  // transition it reports (the grid points there are 1 um apart too, but these runs start
-  // from release, without the search's shared free-settling prefix). Away from the
-  // transitions it thus checks the search's intervals at 10 um, near them at 1 um.
+  // The brute force runs at offsets the search never ran, off its 0.5 um grid, each a whole
+  // run from release (without the search's shared free-settling prefix): every 20 um over
+  // the whole line (5.25, 25.25, ... um: every interval of this case is wider, so each is
+  // seen), and every 0.5 um within 1.5 um of each transition the search reports. So it checks
+  // the intervals, and locates every boundary to 0.25 um, independently of the search.
   Brute b;
   const double end_um = std::ceil((500 + shape.circumscribed_radius_m * 1e6) / tol_um) * tol_um;
   std::vector<double> xs;
-  for (double x = 5; x < end_um; x += 10) xs.push_back(x);
+  for (double x = 5.25; x < end_um; x += 20) xs.push_back(x);
   for (const auto& t : c.transitions)
-    for (double d = -4; d <= 4; d += 1) xs.push_back(t.bracket_lo_m * 1e6 + 0.5 + d);
+    for (int j = -3; j <= 3; ++j) xs.push_back(t.bracket_lo_m * 1e6 + 0.25 + 0.5 * j);
   std::sort(xs.begin(), xs.end());
   for (double x : xs) {
     if (x < 0 || x > end_um) continue;
@@ -141,6 +141,8 @@ TEST_CASE("a posture captured in several intervals: every transition and the cap
     CHECK(t.bracket_hi_m - t.bracket_lo_m == Approx(tol_um * 1e-6));
     CHECK(t.offset_m == (t.capture_ends ? t.bracket_lo_m : t.bracket_hi_m));
   }
+  // Within 1 percentage point; the search takes each boundary at its captured grid point,
+  // 0.25 um inside on average here, about 0.4 points in all for these five boundaries.
   CHECK(std::abs(c.capture_probability - area_fraction(b, p.bubble_radius_m)) < 0.01);
 }
 

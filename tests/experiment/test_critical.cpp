@@ -45,8 +45,10 @@ TEST_CASE("critical search on the sphere converges to a bracket whose ends diffe
   CHECK(c.trajectories >= 3);
 }
 
-TEST_CASE("a critical search started from a guess lands on the same grid bracket", "[critical]") {
+TEST_CASE("without a scan, a critical search started from a guess lands on the same grid bracket",
+          "[critical]") {
   Params p = sphere_params(2);
+  p.critical_scan_step_m = 0;  // the guess is used only by the single bisection
   Shape sphere = make_sphere(p.particle_diameter_m);
   CriticalResult full = find_critical(p, sphere);
   CriticalResult near = find_critical(p, sphere, {full.offset_m + 13e-6, RerunTo::stable_tpcl});
