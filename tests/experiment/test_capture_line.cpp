@@ -26,13 +26,15 @@ Params at_55(double tolerance_um, double scan_step_um) {
 
 // THE non-monotonic case, in one place. No posture of the paper's film model was found
 // captured in more than one interval (docs/study.md: all 73 cases at 55.4 deg and the cube
-// at three angles, scanned every 2 um), so this is the surface model's irregular-a posture 5
-// at 55.4 deg (captured on about [0, 325], [398, 457] and [482, 543] um with the default
-// settings; mostly captured, so its runs are short). If a change of that model removes its
-// extra intervals, pick another posture from a study's study.csv (monotonic = false).
+// at three angles, scanned every 2 um), so this is the surface model's irregular-a posture 3
+// at 55.4 deg: captured on about [0, 93.5] and [210.75, 551.5] um with the default settings,
+// P = 107.4 % against (R_c/R_b)^2 = 121.7 %; mostly captured, so its runs are short. If a
+// change of that model removes its extra interval, pick another posture from a study's
+// study.csv (monotonic = false, capture_probability_outer_percent well above
+// capture_probability_percent).
 struct Case {
   const char* shape = "irregular-a";
-  int posture = 5;
+  int posture = 3;
   FilmModel film = FilmModel::surface;
 };
 
@@ -107,17 +109,17 @@ TEST_CASE("a posture captured in several intervals: every transition and the cap
   REQUIRE(c.monotonic);
   CHECK_FALSE(*c.monotonic);
   REQUIRE(c.transitions.size() >= 2);
-  CHECK(c.capture_probability < c.capture_probability_outer);
+  CHECK(c.capture_probability < c.capture_probability_outer - 0.05);
 
   // The brute force runs at offsets the search never ran, off its 0.5 um grid, each a whole
-  // run from release (without the search's shared free-settling prefix): every 20 um over
-  // the whole line (5.25, 25.25, ... um: every interval of this case is wider, so each is
+  // run from release (without the search's shared free-settling prefix): every 40 um over
+  // the whole line (5.25, 45.25, ... um: the intervals of this case are wider, so each is
   // seen), and every 0.5 um within 1.5 um of each transition the search reports. So it checks
   // the intervals, and locates every boundary to 0.25 um, independently of the search.
   Brute b;
   const double end_um = std::ceil((500 + shape.circumscribed_radius_m * 1e6) / tol_um) * tol_um;
   std::vector<double> xs;
-  for (double x = 5.25; x < end_um; x += 20) xs.push_back(x);
+  for (double x = 5.25; x < end_um; x += 40) xs.push_back(x);
   for (const auto& t : c.transitions)
     for (int j = -3; j <= 3; ++j) xs.push_back(t.bracket_lo_m * 1e6 + 0.25 + 0.5 * j);
   std::sort(xs.begin(), xs.end());
@@ -141,8 +143,9 @@ TEST_CASE("a posture captured in several intervals: every transition and the cap
     CHECK(t.bracket_hi_m - t.bracket_lo_m == Approx(tol_um * 1e-6));
     CHECK(t.offset_m == (t.capture_ends ? t.bracket_lo_m : t.bracket_hi_m));
   }
-  // Within 1 percentage point; the search takes each boundary at its captured grid point,
-  // 0.25 um inside on average here, about 0.4 points in all for these five boundaries.
+  // Within 1 percentage point (the two probabilities differ by 14 points here); the search
+  // takes each boundary at its captured grid point, 0.25 um inside on average, about 0.2
+  // points in all for these three boundaries.
   CHECK(std::abs(c.capture_probability - area_fraction(b, p.bubble_radius_m)) < 0.01);
 }
 
