@@ -102,7 +102,7 @@ TEST_CASE("the sphere is captured on [0, R_c]: both probabilities are the single
 TEST_CASE("a posture captured in several intervals: every transition and the captured area "
           "fraction against a brute-force scan",
           "[critical][line][surface]") {
-  const double tol_um = 0.5, step_um = 10;
+  const double tol_um = 0.5, step_um = 20;  // 20 um: the case's intervals are over 100 um wide
   Params p = non_monotonic_params(tol_um, step_um);
   Shape shape = resolve_shape(p.shape, p.particle_diameter_m);
   CriticalResult c = find_critical(p, shape);
