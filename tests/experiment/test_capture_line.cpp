@@ -15,32 +15,35 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-Params at_55(double tolerance_um, double scan_step_um) {
+Params at_angle(double theta_deg, double tolerance_um, double scan_step_um) {
   Params p;
-  p.contact_angle_rad = 55.4 * kPi / 180;
+  p.contact_angle_rad = theta_deg * kPi / 180;
   p.critical_tolerance_m = tolerance_um * 1e-6;
   p.critical_scan_step_m = scan_step_um * 1e-6;
   resolve_chemistry(p);
   return p;
 }
 
+Params at_55(double tolerance_um, double scan_step_um) { return at_angle(55.4, tolerance_um, scan_step_um); }
+
 // THE non-monotonic case, in one place. No posture of the paper's film model was found
 // captured in more than one interval (docs/study.md: all 73 cases at 55.4 deg and the cube
-// at three angles, scanned every 2 um), so this is the surface model's irregular-a posture 3
-// at 55.4 deg: captured on about [0, 93.5] and [210.75, 551.5] um with the default settings,
-// P = 107.4 % against (R_c/R_b)^2 = 121.7 %; mostly captured, so its runs are short. If a
-// change of that model removes its extra interval, pick another posture from a study's
-// study.csv (monotonic = false, capture_probability_outer_percent well above
-// capture_probability_percent).
+// at three angles, scanned every 2 um), so this is a surface-model case, taken from the main
+// job's study after issue 12's squeeze film (whose closure made the earlier case, irregular-a
+// posture 3 at 55.4 deg, monotonic): irregular-b posture 3 at 35.6 deg, captured on about
+// [0, 473.5] and [500.5, 545.5] um. If a change of that model removes its extra interval,
+// pick another posture from a study's study.csv (monotonic = false,
+// capture_probability_outer_percent well above capture_probability_percent).
 struct Case {
-  const char* shape = "irregular-a";
+  const char* shape = "irregular-b";
   int posture = 3;
   FilmModel film = FilmModel::surface;
+  double theta_deg = 35.6;
 };
 
 Params non_monotonic_params(double tolerance_um, double scan_step_um) {
-  Params p = at_55(tolerance_um, scan_step_um);
   Case c;
+  Params p = at_angle(c.theta_deg, tolerance_um, scan_step_um);
   p.shape = c.shape;
   p.posture = c.posture;
   p.film_model = c.film;
@@ -102,7 +105,7 @@ TEST_CASE("the sphere is captured on [0, R_c]: both probabilities are the single
 TEST_CASE("a posture captured in several intervals: every transition and the captured area "
           "fraction against a brute-force scan",
           "[critical][line][surface]") {
-  const double tol_um = 0.5, step_um = 20;  // 20 um: the case's intervals are over 100 um wide
+  const double tol_um = 0.5, step_um = 20;  // 20 um: the case's intervals are 27 um and wider
   Params p = non_monotonic_params(tol_um, step_um);
   Shape shape = resolve_shape(p.shape, p.particle_diameter_m);
   CriticalResult c = find_critical(p, shape);
@@ -113,8 +116,9 @@ TEST_CASE("a posture captured in several intervals: every transition and the cap
 
   // The brute force runs at offsets the search never ran, off its 0.5 um grid, each a whole
   // run from release (without the search's shared free-settling prefix): every 40 um over
-  // the whole line (5.25, 45.25, ... um: the intervals of this case are wider, so each is
-  // seen), and every 0.5 um within 1.5 um of each transition the search reports. So it checks
+  // the whole line (5.25, 45.25, ... um: 485.25 and 525.25 um fall in this case's gap and
+  // outer interval, so each is seen), and every 0.5 um within 1.5 um of each transition the
+  // search reports. So it checks
   // the intervals, and locates every boundary to 0.25 um, independently of the search.
   Brute b;
   const double end_um = std::ceil((500 + shape.circumscribed_radius_m * 1e6) / tol_um) * tol_um;
