@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "bubbledem/physics/forces.hpp"
+#include "bubbledem/physics/gauss_legendre.hpp"
 
 namespace bubbledem {
 namespace {
@@ -40,25 +41,19 @@ void bin_part(const FilmPart& part, const SqueezeFilmInput& in, double base, dou
 }  // namespace
 
 double sphere_squeeze_radius_m(double R, double R_b, double h0) {
-  // 8-point Gauss-Legendre on [-1, 1].
-  static const double x[8] = {-0.9602898564975363, -0.7966664774136267, -0.5255324099163290,
-                              -0.1834346424956498, 0.1834346424956498,  0.5255324099163290,
-                              0.7966664774136267,  0.9602898564975363};
-  static const double w[8] = {0.1012285362903763, 0.2223810344533745, 0.3137066458778873,
-                              0.3626837833783620, 0.3626837833783620, 0.3137066458778873,
-                              0.2223810344533745, 0.1012285362903763};
+  using G = Gauss<8>;
   const double D = R_b + R + h0, r0 = D - R, r_top = std::sqrt(D * D - R * R);
   const double pi = forces::kPi;
   auto area = [&](double r) { return (pi / D) * ((D * D - R * R) * (r - r0) - (r * r * r - r0 * r0 * r0) / 3); };
   auto rate = [&](double r) { return (pi / D) * (D * D - R * R - r * r); };  // dA/dr
-  // u = ln(h - h0 + h0): panels in ln(h) from h0 to the silhouette's gap, a factor 4 each.
+  // Panels in ln h from h0 to the silhouette's gap, a factor 4 each, 8 points each.
   const double h_top = r_top - R_b;
   double sum = 0;
   for (double a = h0; a < h_top; a *= 4) {
     double b = std::min(4 * a, h_top), span = std::log(b / a);
     for (int j = 0; j < 8; ++j) {
-      double h = a * std::exp(span * 0.5 * (x[j] + 1)), r = R_b + h;
-      sum += 0.5 * span * w[j] * h * area(r) * rate(r) / (h * h * h);
+      double h = a * std::exp(span * 0.5 * (G::x[j] + 1)), r = R_b + h;
+      sum += 0.5 * span * G::w[j] * h * area(r) * rate(r) / (h * h * h);
     }
   }
   return std::sqrt(h0 * sum / (2 * pi * pi));

@@ -17,8 +17,9 @@
 // for an edge of r_e = 2 um across the bubble). Faces (the bubble's curvature alone) and vertex
 // spheres are isotropic; edge cylinders are elliptic (R_x = r_e (q - r_e) / q across, R_y =
 // q - r_e along, q their axis's distance from the bubble centre). Each node carries its
-// piece's factor, and the film's S is their mean weighted by each node's share of the force,
-// p dA: exact for a film on one piece, continuous as the film moves from piece to piece.
+// piece's factor, and the film's S is their mean weighted by p^2 dA (the film's core, where
+// its pressure is highest): exact for a film on one piece, continuous as the film moves from
+// piece to piece.
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <vector>
