@@ -86,15 +86,17 @@ void register_simulate_command(CLI::App& app) {
     Params p = opts->resolve();
     Shape shape = resolve_shape(p.shape, p.particle_diameter_m);
     if (*phi_deg && opts->x0_um) throw InputError("--collision-angle-deg and --x0-um exclude each other");
+    const Model m = compile(p, shape);
+    RunSpec spec = run_spec(p);
     std::optional<SettledStart> start;
     if (*phi_deg) {
-      start = settle_freely(p, shape);
-      OffsetForAngle f = find_offset_for_angle(p, shape, **phi_deg, *start);
-      p.x0_m = f.x0_m;
+      start = settle_freely(m);
+      OffsetForAngle f = find_offset_for_angle(m, **phi_deg, *start);
+      spec.x0_m = f.x0_m;
       std::printf("collision angle %.3f deg wanted: x0 = %.4f um gives %.3f deg (%d trajectories)\n",
                   **phi_deg, f.x0_m * 1e6, f.angle_deg, f.trajectories);
     }
-    TrajectoryResult r = run_trajectory(p, shape, wall_clock_progress(), start ? &*start : nullptr);
+    TrajectoryResult r = run_trajectory(m, spec, wall_clock_progress(), start ? &*start : nullptr);
     io::write_run(r, opts->out);
     print_summary(r, opts->out);
     write_vtk(r, shape, opts->out, *vtk);

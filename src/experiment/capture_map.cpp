@@ -23,8 +23,9 @@ struct RayResult {
   long steps = 0;
 };
 
-RayResult scan_ray(const Params& p, const Shape& shape, double azimuth_rad) {
-  OutcomeGrid g(p, shape, azimuth_rad, StopAt::stable_tpcl);
+RayResult scan_ray(const Model& m, double azimuth_rad) {
+  const Params& p = m.params;
+  OutcomeGrid g(m, azimuth_rad, StopAt::stable_tpcl);
   LineScan s = scan_line(g, scan_cells(p));
   RayResult out;
   out.ray.azimuth_rad = azimuth_rad;
@@ -54,13 +55,14 @@ void check(const Params& p, const CaptureMapOptions& o) {
 
 CaptureMap compute_capture_map(const Params& p, const Shape& shape, const CaptureMapOptions& o) {
   check(p, o);
+  const Model model = compile(p, shape);  // one for every ray and thread
   std::vector<RayResult> rays(o.azimuths);
   std::vector<study::Task> tasks;
   std::mutex mutex;
   int done = 0;
   for (int i = 0; i < o.azimuths; ++i)
     tasks.push_back({std::nullopt, false, [&, i] {
-                       rays[i] = scan_ray(p, shape, 2 * kPi * i / o.azimuths);
+                       rays[i] = scan_ray(model, 2 * kPi * i / o.azimuths);
                        std::lock_guard<std::mutex> lock(mutex);
                        if (o.ray_done) o.ray_done(++done, o.azimuths);
                      }});

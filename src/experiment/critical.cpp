@@ -106,11 +106,16 @@ double verrelli_induction_time_s(double terminal_velocity_m_s, double phi_deg, b
 }
 
 CriticalResult find_critical(const Params& p, const Shape& shape, const CriticalOptions& opts) {
+  return find_critical(compile(p, shape), opts);
+}
+
+CriticalResult find_critical(const Model& m, const CriticalOptions& opts) {
+  const Params& p = m.params;
   if (p.y0_m != 0)
     throw InputError(fmt::format("critical offset: release.y0_um = {} um: the search runs along "
                                  "the +x axis (y0 = 0); `capture-map` covers the release plane",
                                  p.y0_m * 1e6));
-  OutcomeGrid g(p, shape);
+  OutcomeGrid g(m);
   LineScan s = search_line(g, p, opts);
   CriticalResult c;
   c.outcome = outcome_of(s);
@@ -131,7 +136,7 @@ CriticalResult find_critical(const Params& p, const Shape& shape, const Critical
   }
   c.induction_time_s = c.at_critical.induction_time_s();
   c.verrelli_time_s = verrelli_induction_time_s(c.at_critical.terminal_velocity_m_s, c.angle_deg,
-                                                !shape.is_sphere);
+                                                !m.shape->is_sphere);
   c.trajectories = g.trajectories();
   c.steps = g.steps();
   return c;

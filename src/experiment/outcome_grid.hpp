@@ -25,9 +25,8 @@ class OutcomeGrid {
  public:
   // Runs end at `stop` (rupture: enough for the outcome, as attached particles stay attached;
   // stable_tpcl: also the induction time).
-  OutcomeGrid(const Params& p, const Shape& shape, double azimuth_rad = 0,
-              StopAt stop = StopAt::rupture);
-  double grid_m() const { return p_.critical_tolerance_m; }
+  OutcomeGrid(const Model& m, double azimuth_rad = 0, StopAt stop = StopAt::rupture);
+  double grid_m() const { return m_.params.critical_tolerance_m; }
   double x(long k) const { return static_cast<double>(k) * grid_m(); }
   // The largest k to search: the offset R_b + R_circ rounded up to the grid.
   long k_max() const { return k_max_; }
@@ -40,11 +39,10 @@ class OutcomeGrid {
   long steps() const { return steps_; }
 
  private:
-  Params at(long k) const;
   TrajectoryResult simulate(long k, StopAt to);
 
-  Params p_;
-  const Shape& shape_;
+  const Model& m_;
+  StopAt stop_;
   double cos_, sin_;
   long k_max_;
   SettledStart start_;

@@ -60,10 +60,12 @@ void run_collision(Context& ctx, size_t k) {
   const Shape& shape = ctx.s.shapes[ctx.s.shape_index(run.shape)];
   Params p = collision_run_params(ctx.s, run);
   p.sample_interval_s = kCollisionRunSampleInterval_s;
-  SettledStart start = settle_freely(p, shape);
-  OffsetForAngle f = find_offset_for_angle(p, shape, run.collision_angle_deg, start);
-  p.x0_m = f.x0_m;
-  TrajectoryResult r = run_trajectory(p, shape, nullptr, &start);
+  const Model m = compile(p, shape);
+  SettledStart start = settle_freely(m);
+  OffsetForAngle f = find_offset_for_angle(m, run.collision_angle_deg, start);
+  RunSpec spec = run_spec(p);
+  spec.x0_m = f.x0_m;
+  TrajectoryResult r = run_trajectory(m, spec, nullptr, &start);
   r.wall_time_s = 0;  // output files must not depend on timing
   io::write_run(r, ctx.settings.out + "/" + collision_dir(run));
   ctx.finish(ctx.cases.size() + k, collision_record(f, r), "collision run " + run.id());

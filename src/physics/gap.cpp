@@ -45,8 +45,7 @@ GapQuery::GapQuery(const btConvexShape& particle, double bubble_radius_m)
 GapQuery::GapQuery(const btConvexShape& particle, double bubble_radius_m, const Shape& hull,
                    double margin_m)
     : GapQuery(particle, bubble_radius_m) {
-  vertices_ = hull.vertices_m;
-  triangles_ = hull.triangles;
+  hull_ = &hull;
   margin_m_ = margin_m;
 }
 
@@ -56,8 +55,9 @@ Gap GapQuery::exact(const btTransform& pose) const {
   Eigen::Vector3d x = origin_of(pose), o = -R.transpose() * x;  // o in the body frame
   double best = std::numeric_limits<double>::infinity();
   Eigen::Vector3d closest = Eigen::Vector3d::Zero();
-  for (const auto& t : triangles_) {
-    Eigen::Vector3d c = geometry::closest_on_triangle(o, vertices_[t[0]], vertices_[t[1]], vertices_[t[2]]);
+  const auto& v = hull_->vertices_m;
+  for (const auto& t : hull_->triangles) {
+    Eigen::Vector3d c = geometry::closest_on_triangle(o, v[t[0]], v[t[1]], v[t[2]]);
     double d = (c - o).squaredNorm();
     if (d < best) best = d, closest = c;
   }
@@ -82,12 +82,12 @@ Gap GapQuery::operator()(const btTransform& pose) {
   g.h_m = result.m_distance;
   g.n = Eigen::Vector3d(nb.x(), nb.y(), nb.z()).normalized();
   g.c = Eigen::Vector3d(on_particle.x(), on_particle.y(), on_particle.z());
-  if (vertices_.empty()) return g;
+  if (!hull_) return g;
   // The certificate: the core distance d against the lower bound L along GJK's normal.
   Eigen::Matrix3d R = rotation_of(pose);
   Eigen::Vector3d n_body = R.transpose() * g.n;
   double lower = std::numeric_limits<double>::infinity();
-  for (const auto& v : vertices_) lower = std::min(lower, n_body.dot(v));
+  for (const auto& v : hull_->vertices_m) lower = std::min(lower, n_body.dot(v));
   lower += g.n.dot(origin_of(pose));
   double d = g.h_m + margin_m_ + bubble_radius_m_;
   if (d - lower <= kCertifiedTo_m) return g;

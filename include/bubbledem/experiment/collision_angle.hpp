@@ -11,9 +11,8 @@ struct OffsetForAngle {
   int trajectories = 0;
 };
 
-// Finds x0 with |phi(x0) - target| <= p.collision_angle_tolerance_deg (or the bracket has
+// Finds x0 with |phi(x0) - target| <= m.params.collision_angle_tolerance_deg (or the bracket has
 // shrunk below 1 nm). Throws InputError if the target is outside phi(0)..phi(R_b + R_circ).
-OffsetForAngle find_offset_for_angle(const Params& p, const Shape& shape, double target_deg,
-                                     const SettledStart& start);
+OffsetForAngle find_offset_for_angle(const Model& m, double target_deg, const SettledStart& start);
 
 }  // namespace bubbledem

@@ -63,6 +63,8 @@ struct CriticalResult {
 // once, assuming monotonic capture. When the whole range has one outcome the result says so
 // (outcome); throws InputError when the run from x0 = 0 never reached the bubble (a time limit
 // too short), or when p.y0_m is not 0 (the line is the +x axis).
+CriticalResult find_critical(const Model& m, const CriticalOptions& opts = {});
+// compile(p, shape), then the search.
 CriticalResult find_critical(const Params& p, const Shape& shape, const CriticalOptions& opts = {});
 
 // Verrelli et al. [18]: tau = [(73.8/v0)^2 + (phi/3.11 deg)^2] (0.0792 f + (1 - f)) ms, v0 in

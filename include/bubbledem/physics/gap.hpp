@@ -40,10 +40,14 @@ std::unique_ptr<btConvexShape> make_collision_shape(const Shape& shape, double m
 // has |p - o| >= n.(p - o), so L = min over the vertices of n.(v - o) is a lower bound. If
 // d - L exceeds 0.01 nm the gap is computed exactly instead (the closest point over the hull's
 // triangles, geometry/closest_point.hpp).
+//
+// A GapQuery is a trajectory's workspace (it lives in its State): Bullet's GJK keeps its last
+// separating axis as the next query's first guess. The shapes it measures are the Model's.
 class GapQuery {
  public:
   GapQuery(const btConvexShape& particle, double bubble_radius_m);  // GJK alone (the sphere)
-  // Certified, for the polyhedron `hull` (body frame) with Bullet margin margin_m.
+  // Certified, for the polyhedron `hull` (body frame, kept by reference) with Bullet margin
+  // margin_m.
   GapQuery(const btConvexShape& particle, double bubble_radius_m, const Shape& hull,
            double margin_m);
   Gap operator()(const btTransform& particle_pose);
@@ -52,8 +56,7 @@ class GapQuery {
  private:
   Gap exact(const btTransform& pose) const;
 
-  std::vector<Eigen::Vector3d> vertices_;
-  std::vector<std::array<int, 3>> triangles_;
+  const Shape* hull_ = nullptr;
   double margin_m_ = 0, bubble_radius_m_ = 0;
   long fallbacks_ = 0;
   const btConvexShape& particle_;

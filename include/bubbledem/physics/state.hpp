@@ -1,0 +1,41 @@
+#pragma once
+// What changes along one trajectory (DESIGN.md "step -> State"): the particle's pose and
+// velocity, its gap and film, the time, and the workspaces of the queries that keep something
+// from one step to the next (GJK's last separating axis, the surface model's integration
+// cache). The fixed part of the problem is the Model (model.hpp); step(const Model&, State&)
+// advances a State by one step (step.hpp).
+#include <LinearMath/btTransform.h>
+
+#include <Eigen/Geometry>
+#include <array>
+#include <memory>
+
+#include "bubbledem/params.hpp"
+#include "bubbledem/physics/force_model.hpp"
+#include "bubbledem/physics/gap.hpp"
+#include "bubbledem/physics/surface_forces.hpp"
+
+namespace bubbledem {
+
+struct State {
+  // The rigid body: Bullet's pose (centre of mass, body -> world), velocities in world axes.
+  btTransform pose;
+  btVector3 v_m_s, omega_rad_s;
+  double t_s = 0;
+  double dt_s = 0;  // the last step's
+  long steps = 0;
+  Gap gap;
+  FilmState film;
+  double alpha_rate_rad_s = 0;  // over the last step
+  bool ruptured_this_step = false;
+  std::array<double, kForceCount> normal_N{};  // every force's normal component, last step
+  // Workspaces.
+  std::unique_ptr<GapQuery> gap_query;
+  SeiCache sei_cache;  // film.model = "surface", a polyhedron
+
+  ParticleState particle() const;
+  Eigen::Quaterniond orientation() const;
+  Eigen::Matrix3d rotation() const;  // body -> world
+};
+
+}  // namespace bubbledem

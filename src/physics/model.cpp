@@ -1,0 +1,38 @@
+#include "bubbledem/physics/model.hpp"
+
+#include "bubbledem/geometry/postures.hpp"
+#include "bubbledem/physics/gap.hpp"
+
+namespace bubbledem {
+
+Eigen::Quaterniond release_orientation(const Params& p, const Shape& shape) {
+  if (p.release_orientation_wxyz) {
+    const auto& q = *p.release_orientation_wxyz;
+    return Eigen::Quaterniond(q[0], q[1], q[2], q[3]).normalized();
+  }
+  if (shape.is_sphere) return Eigen::Quaterniond::Identity();
+  return geometry::default_postures().at(p.posture);
+}
+
+Model compile(const Params& params, const Shape& shape) {
+  Model m;
+  m.params = params;
+  resolve_chemistry(m.params);
+  const Params& p = m.params;
+  m.derived = derive(p, shape.equivalent_radius_m);
+  m.shape = std::make_shared<const Shape>(shape);
+  m.release_orientation = release_orientation(p, shape);
+  // Exact mass and principal inertia from the polyhedron, never Bullet's bounding-box
+  // estimate (calculateLocalInertia). The surface film model's particle is the hull rounded
+  // by r_e (docs/surface_model.md); its mass and inertia stay the sharp hull's (r_e << R: a
+  // relative change ~ 3 r_e A / V R).
+  m.inertia_local_kg_m2 = m.derived.mass_kg * shape.inertia_per_mass_m2;
+  bool surface = p.film_model == FilmModel::surface && !shape.is_sphere;
+  m.collision_margin_m = surface ? p.edge_radius_m : 0;
+  m.collision_shape = make_collision_shape(shape, m.collision_margin_m);
+  if (surface)
+    m.surface = std::make_shared<const SurfaceGeometry>(make_surface_geometry(shape, p.edge_radius_m));
+  return m;
+}
+
+}  // namespace bubbledem

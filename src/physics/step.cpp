@@ -1,0 +1,205 @@
+// One time step as named stages (step.hpp).
+#include "bubbledem/physics/step.hpp"
+
+#include <LinearMath/btTransformUtil.h>
+
+#include <Eigen/Cholesky>
+#include <cmath>
+#include <sstream>
+
+#include "bubbledem/error.hpp"
+#include "bubbledem/physics/forces.hpp"
+#include "bubbledem/physics/step_control.hpp"
+
+namespace bubbledem {
+namespace {
+
+btVector3 bt(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
+Eigen::Vector3d eig(const btVector3& v) { return {v.x(), v.y(), v.z()}; }
+btTransform pose_of(const Eigen::Quaterniond& q, const Eigen::Vector3d& x) {
+  return btTransform(btQuaternion(q.x(), q.y(), q.z(), q.w()), bt(x));
+}
+
+Vec6 velocity_of(const ParticleState& s) {
+  Vec6 u;
+  u << s.v, s.omega;
+  return u;
+}
+
+void set_velocity(State& s, const Vec6& u) {
+  s.v_m_s = bt(u.head<3>());
+  s.omega_rad_s = bt(u.tail<3>());
+}
+
+Mat6 mass_matrix(const Model& m, const State& s) {
+  Eigen::Matrix3d R = s.rotation();
+  Mat6 M = Mat6::Zero();
+  M.topLeftCorner<3, 3>() = m.derived.mass_kg * Eigen::Matrix3d::Identity();
+  M.bottomRightCorner<3, 3>() = R * m.inertia_local_kg_m2.asDiagonal() * R.transpose();
+  return M;
+}
+
+void check_finite(const State& s, const Vec6& values, const char* what) {
+  if (values.allFinite()) return;
+  std::ostringstream msg;
+  msg << "non-finite " << what << " at t = " << s.t_s << " s, step " << s.steps
+      << " (last gap h = " << s.gap.h_m << " m, dt = " << s.dt_s << " s)";
+  throw SimulationError(msg.str());
+}
+
+// The fictitious forces of motion described in spherical coordinates about the bubble centre:
+// m (|v_t|^2 / r) e_r (centrifugal) and -m (v_r / r) v_t (Coriolis), see advance_about_bubble.
+Eigen::Vector3d spherical_frame_force(const Eigen::Vector3d& x, const Eigen::Vector3d& v,
+                                      double m) {
+  double r = x.norm();
+  Eigen::Vector3d e = x / r;
+  double v_r = v.dot(e);
+  Eigen::Vector3d v_t = v - v_r * e;
+  return m * (v_t.squaredNorm() / r * e - v_r / r * v_t);
+}
+
+// Moves the centre radially by dt v_r and along a great circle by dt |v_t|, carrying the new
+// velocity with it. A straight step would raise the gap by |v_t|^2 dt^2 / 2r per step, a
+// spurious drift that at dt ~ 1e-5 s rivals the film's own drainage; in spherical
+// coordinates the gap changes by exactly dt v_r, and the fictitious forces restore the
+// straight-line dynamics.
+void advance_about_bubble(Eigen::Vector3d& x, Eigen::Vector3d& v_new,
+                          const Eigen::Vector3d& v_mean, double dt) {
+  double r = x.norm();
+  Eigen::Vector3d e = x / r;
+  double v_r = v_mean.dot(e);
+  Eigen::Vector3d v_t = v_mean - v_r * e, axis = e.cross(v_t);
+  double r_new = r + dt * v_r;
+  if (axis.norm() > 0) {
+    Eigen::AngleAxisd turn(dt * v_t.norm() / (0.5 * (r + r_new)), axis.normalized());
+    e = turn * e;
+    v_new = turn * v_new;
+  }
+  x = r_new * e;
+}
+
+// Stage "forces": every law at the start of the step, Euler's gyroscopic torque
+// -omega x (I omega) (explicit) and the fictitious forces of the motion about the bubble.
+ForceAssembly stage_forces(const Model& m, State& s, const ParticleState& p, const Mat6& M) {
+  SurfaceFilm surface;
+  if (m.surface) {
+    surface.geometry = m.surface.get();
+    surface.cache = &s.sei_cache;
+    surface.rotation = s.rotation();
+  }
+  ForceAssembly a = assemble_forces(m.params, m.derived, p, s.gap, s.film,
+                                    m.surface ? &surface : nullptr);
+  Eigen::Vector3d Iw = M.bottomRightCorner<3, 3>() * p.omega;
+  a.F.tail<3>() -= p.omega.cross(Iw);
+  a.F.head<3>() += spherical_frame_force(p.x, p.v, m.derived.mass_kg);
+  return a;
+}
+
+// Stage "step size": fixed, or the largest step the adaptive limits allow.
+double stage_step_size(const Model& m, const State& s, const ParticleState& p,
+                       const ForceAssembly& a) {
+  if (m.params.mode == StepMode::fixed) return m.params.fixed_dt_s;
+  StepLimits lim{p.v.norm(), p.omega.norm(), a.J.dot(velocity_of(p)), s.gap.h_m,
+                 s.alpha_rate_rad_s};
+  return adaptive_dt(m.params, m.derived, a, s.film.attached, lim);
+}
+
+// Stage "velocity": (M + dt C + dt/2 C_drag + dt^2 K) u' = (M - dt/2 C_drag) u + dt F, with
+// lubrication at the step's mid-point gap; records every force's normal component at u'.
+Vec6 stage_velocity(const Model& m, State& s, ForceAssembly& a, const Mat6& M, const Vec6& u) {
+  const double dt = s.dt_s;
+  use_midpoint_gap(a, m.params, m.derived, s.gap.h_m, a.J_lubrication.dot(u), dt);
+  Mat6 A = M + dt * a.C + 0.5 * dt * a.C_drag + dt * dt * a.K;
+  Vec6 u_new = A.llt().solve((M - 0.5 * dt * a.C_drag) * u + dt * a.F);
+  check_finite(s, u_new, "velocity");
+  s.normal_N = normal_components(a, u_new, s.gap.n, m.derived, m.params);
+  return u_new;
+}
+
+// Stage "pose": the rotation by Bullet's exponential-map update, the translation about the
+// bubble centre (advance_about_bubble), both with u'.
+void stage_pose(State& s, Vec6 u_new) {
+  set_velocity(s, u_new);
+  btTransform next;
+  btTransformUtil::integrateTransform(s.pose, s.v_m_s, s.omega_rad_s, s.dt_s, next);
+  Eigen::Vector3d x = eig(s.pose.getOrigin()), v_new = u_new.head<3>();
+  advance_about_bubble(x, v_new, u_new.head<3>(), s.dt_s);
+  next.setOrigin(bt(x));
+  s.pose = next;
+  u_new.head<3>() = v_new;
+  set_velocity(s, u_new);
+}
+
+// Stage "contact": the gap at the new pose, film rupture (docs/model.md section 4) and the
+// central angle alpha with its rate over the step.
+void stage_contact(const Model& m, State& s) {
+  const Derived& d = m.derived;
+  s.gap = (*s.gap_query)(s.pose);
+  s.ruptured_this_step = false;
+  if (!s.film.attached && s.gap.h_m <= d.h_crit) s.film.attached = s.ruptured_this_step = true;
+  double alpha_old = s.film.alpha_rad;
+  s.film.alpha_rad = s.film.attached ? forces::central_angle_rad(d.h_crit - s.gap.h_m, d.R) : 0;
+  s.alpha_rate_rad_s = s.dt_s > 0 ? (s.film.alpha_rad - alpha_old) / s.dt_s : 0;
+}
+
+std::unique_ptr<GapQuery> make_gap_query(const Model& m) {
+  // A polyhedron's gap is certified against GJK stopping early (gap.hpp).
+  const btConvexShape& particle = *m.collision_shape;
+  const double R_b = m.params.bubble_radius_m;
+  if (m.shape->is_sphere) return std::make_unique<GapQuery>(particle, R_b);
+  return std::make_unique<GapQuery>(particle, R_b, *m.shape, m.collision_margin_m);
+}
+
+}  // namespace
+
+ParticleState State::particle() const {
+  return {eig(pose.getOrigin()), eig(v_m_s), eig(omega_rad_s)};
+}
+
+Eigen::Quaterniond State::orientation() const {
+  btQuaternion q = pose.getRotation();
+  return Eigen::Quaterniond(q.w(), q.x(), q.y(), q.z());
+}
+
+Eigen::Matrix3d State::rotation() const { return rotation_of(pose); }
+
+State initial_state(const Model& m, const Eigen::Vector3d& x0) {
+  State s;
+  s.pose = pose_of(m.release_orientation, x0);
+  s.v_m_s = s.omega_rad_s = btVector3(0, 0, 0);
+  s.gap_query = make_gap_query(m);
+  s.sei_cache.extent_m = m.circumscribed_radius_m() + m.params.edge_radius_m;
+  s.sei_cache.gap_fraction = m.params.film_reuse_fraction;
+  stage_contact(m, s);
+  return s;
+}
+
+void restart(const Model& m, State& s, double t_s, long steps, const ParticleState& particle,
+             const Eigen::Quaterniond& q) {
+  s.pose = pose_of(q, particle.x);
+  s.v_m_s = bt(particle.v);
+  s.omega_rad_s = bt(particle.omega);
+  s.t_s = t_s;
+  s.steps = steps;
+  s.dt_s = 0;
+  stage_contact(m, s);
+}
+
+void step(const Model& m, State& s) {
+  const ParticleState p = s.particle();
+  const Vec6 u = velocity_of(p);
+  const Mat6 M = mass_matrix(m, s);
+  ForceAssembly a = stage_forces(m, s, p, M);
+  s.dt_s = stage_step_size(m, s, p, a);
+  Vec6 u_new = stage_velocity(m, s, a, M, u);
+  stage_pose(s, u_new);
+  s.t_s += s.dt_s;
+  ++s.steps;
+  stage_contact(m, s);
+  Vec6 pose_check;
+  pose_check << eig(s.pose.getOrigin()), s.gap.h_m, velocity_of(s.particle()).norm(),
+      s.film.alpha_rad;
+  check_finite(s, pose_check, "position, gap or speed");
+}
+
+}  // namespace bubbledem
