@@ -21,7 +21,7 @@ pkg_check_modules(OSMESA IMPORTED_TARGET osmesa)
 find_package(PNG)
 
 file(GLOB_RECURSE BUBBLEDEM_SOURCES CONFIGURE_DEPENDS
-  src/model/*.cpp src/geometry/*.cpp src/physics/*.cpp src/experiment/*.cpp src/io/*.cpp)
+  src/base/*.cpp src/model/*.cpp src/geometry/*.cpp src/physics/*.cpp src/experiment/*.cpp src/io/*.cpp)
 add_library(bubbledem_core ${BUBBLEDEM_SOURCES})
 target_include_directories(bubbledem_core PUBLIC include PRIVATE src)
 # -Wno-restrict: GCC 12 false positive in std::string concatenation (GCC bug 105329).

@@ -6,9 +6,10 @@
 # compared with cmp, except the wall-time line of summary.json (measured, not computed) and
 # the order of a journal's lines (the order in which the jobs finished).
 #   tools/compare_outputs.sh [--full] BASE_BINARY NEW_BINARY [WORK_DIR]
-# Exit 0 when every file is identical; lists the files that differ otherwise.
+# Exit 0 when every file is identical; lists the files that differ otherwise. With
+# REUSE_BASE=1 and WORK_DIR/base from an earlier comparison, the base runs are not repeated.
 set -euo pipefail
-usage() { sed -n '2,8p' "$0" | sed 's/^# \{0,1\}//'; }
+usage() { sed -n '2,10p' "$0" | sed 's/^# \{0,1\}//'; }
 full=0
 case "${1:-}" in
   -h|--help) usage; exit 0 ;;
@@ -45,7 +46,11 @@ run_all() {  # BINARY OUT
   "$bin" render "$out/example" --at C D E --out "$out/render" > /dev/null
 }
 
-echo "base: $base"; run_all "$base" "$work/base"
+if [ "${REUSE_BASE:-0}" = 1 ] && [ -d "$work/base" ]; then
+  echo "base: $work/base (reused)"
+else
+  echo "base: $base"; run_all "$base" "$work/base"
+fi
 echo "new:  $new";  run_all "$new" "$work/new"
 status=0
 while IFS= read -r -d '' f; do

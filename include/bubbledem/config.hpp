@@ -1,10 +1,15 @@
 #pragma once
 // Experiment files (TOML) and --set overrides: every key has a unit in its name, a default,
 // an allowed range and a description; unknown keys are rejected with the nearest valid one.
+#include <cstdint>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
+#include <toml++/toml.h>
+#include <variant>
 #include <vector>
 
+#include "bubbledem/error.hpp"
 #include "bubbledem/params.hpp"
 
 namespace bubbledem {
@@ -16,9 +21,20 @@ struct KeyDoc {
 // Every key with its default value, unit, allowed range and meaning, in a stable order.
 std::vector<KeyDoc> config_documentation();
 
+// A typed value for a key: what a TOML scalar or a command-line option holds.
+using SettingValue = std::variant<bool, std::int64_t, double, std::string>;
+// A TOML scalar's value; empty for arrays, tables and dates.
+std::optional<SettingValue> setting_value(const toml::node& n);
+
+// Sets one key from a typed value or a TOML node (converted to the key's unit and checked
+// against its range). Throws InputError with `where` (file and line, or the option) and the
+// key, for an unknown key, a value of the wrong type or out of range.
+void set_key(Params& p, const std::string& key, const SettingValue& v, const InputSource& where);
+void set_key(Params& p, const std::string& key, const toml::node& v, const InputSource& where);
+
 // Reads an experiment file over the defaults. Throws InputError naming file, key and value.
 void apply_experiment_file(Params& p, const std::string& path);
-// Applies "key=value" (value in TOML syntax; bare words are strings).
+// Applies "key=value" from --set (value in TOML syntax; bare words are strings).
 void apply_setting(Params& p, const std::string& assignment);
 // Cross-key checks that no single key can make (run after all settings are applied).
 void validate(const Params& p);

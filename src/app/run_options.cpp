@@ -6,13 +6,6 @@
 #include "bubbledem/config.hpp"
 
 namespace bubbledem::app {
-namespace {
-std::string exact(double v) {  // all 17 digits: the key reads back the very same double
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
-}
-}  // namespace
 
 void RunOptions::add_to(CLI::App& cmd) {
   cmd.add_option("experiment", experiment, "experiment file (TOML); keys: `bubbledem config --defaults`")
@@ -29,16 +22,16 @@ void RunOptions::add_to(CLI::App& cmd) {
 Params RunOptions::resolve() const {
   Params p;
   if (!experiment.empty()) apply_experiment_file(p, experiment);
-  if (!shape.empty()) apply_setting(p, "shape.name=\"" + shape + "\"");
+  if (!shape.empty()) set_key(p, "shape.name", shape, {"--shape"});
   if (theta_deg) {
-    apply_setting(p, "chemistry.contact_angle_deg=" + exact(*theta_deg));
+    set_key(p, "chemistry.contact_angle_deg", *theta_deg, {"--theta-deg"});
     for (double row : {35.6, 55.4, 85.7})
       if (std::abs(*theta_deg - row) < 1e-9) {
         p.particle_potential_V = p.hamaker_J = p.hydrophobic_constant_J = std::nullopt;
       }
   }
-  if (x0_um) apply_setting(p, "release.x0_um=" + exact(*x0_um));
-  if (posture) apply_setting(p, "release.posture=" + std::to_string(*posture));
+  if (x0_um) set_key(p, "release.x0_um", *x0_um, {"--x0-um"});
+  if (posture) set_key(p, "release.posture", std::int64_t{*posture}, {"--posture"});
   for (const auto& s : settings) apply_setting(p, s);
   validate(p);
   resolve_chemistry(p);

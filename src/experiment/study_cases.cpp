@@ -36,7 +36,7 @@ void expand(const Study& s, size_t axis, std::vector<std::string>& labels, Param
   }
   for (size_t i = 0; i < ax.values.size(); ++i) {
     Params q = p;
-    apply_setting(q, ax.def.config_key + "=" + ax.values[i]);
+    set_key(q, ax.def.config_key, ax.values[i], {s.file, 0, ""});
     labels[axis] = ax.labels[i];
     expand(s, axis + 1, labels, q, axis == 0 ? static_cast<int>(i) : shape, out);
   }
@@ -74,8 +74,8 @@ std::vector<Case> enumerate_cases(const Study& s) {
 
 Params collision_run_params(const Study& s, const CollisionRun& run) {
   Params p = s.base;
-  apply_setting(p, "shape.name=\"" + run.shape + "\"");
-  apply_setting(p, fmt::format("chemistry.contact_angle_deg={}", run.theta_deg));
+  set_key(p, "shape.name", run.shape, {s.file, 0, ""});
+  set_key(p, "chemistry.contact_angle_deg", run.theta_deg, {s.file, 0, ""});
   return p;
 }
 

@@ -33,18 +33,18 @@ std::string allowed_study_keys() {
   return out;
 }
 
-std::string where(const std::string& file, const toml::node& n) {
-  return file + ":" + std::to_string(n.source().begin.line);
-}
-
-[[noreturn]] void bad(const std::string& at, const std::string& key, const std::string& msg) {
-  throw InputError(at + ": " + key + ": " + msg);
-}
-
+// A value as TOML prints it ("0.5", "2.0", "3", "true"): an axis's label for a plain value.
 std::string literal(const toml::node& n) {
   std::ostringstream s;
   n.visit([&](const auto& v) { s << v; });
   return s.str();
+}
+
+int line_of(const toml::node& n) { return static_cast<int>(n.source().begin.line); }
+
+[[noreturn]] void bad(const std::string& file, const toml::node& n, const std::string& key,
+                      const std::string& msg) {
+  throw InputError({file, line_of(n), key}, msg);
 }
 
 // The base parameters: every key outside [study], as if given with --set, but with errors
@@ -58,17 +58,9 @@ void apply_base(Params& p, const toml::table& t, const std::string& prefix, cons
       continue;
     }
     if (kReserved.count(key))
-      bad(where(file, node), key, "is set by the study itself (its axes and the critical search); "
+      bad(file, node, key, "is set by the study itself (its axes and the critical search); "
                                   "remove it from the study file");
-    try {
-      apply_setting(p, key + "=" + literal(node));
-    } catch (const InputError& e) {
-      std::string msg = e.what();
-      std::string set_prefix = "--set " + key + ": ";
-      if (msg.rfind(set_prefix, 0) == 0) msg = msg.substr(set_prefix.size());
-      else if (msg.rfind("--set ", 0) == 0) msg = msg.substr(6);
-      bad(where(file, node), key, msg);
-    }
+    set_key(p, key, node, {file, line_of(node), key});
   }
 }
 
@@ -77,8 +69,8 @@ const toml::array& nonempty_array(const toml::table& st, const std::string& key,
   const toml::node* n = st.get(key);
   if (!n) throw InputError(file + ": [study] needs " + key + " = [" + what + "]");
   const toml::array* a = n->as_array();
-  if (!a) bad(where(file, *n), "study." + key, "expected a list of " + what);
-  if (a->empty()) bad(where(file, *n), "study." + key, "the list is empty; give at least one of " + what);
+  if (!a) bad(file, *n, "study." + key, "expected a list of " + what);
+  if (a->empty()) bad(file, *n, "study." + key, "the list is empty; give at least one of " + what);
   return *a;
 }
 
@@ -87,9 +79,9 @@ Axis shapes_axis(const toml::table& st, const std::string& file) {
   for (const auto& n : nonempty_array(st, "shapes", file, "shape names")) {
     auto s = n.value<std::string>();
     if (!n.is_string() || !s || s->empty())
-      bad(where(file, n), "study.shapes", "expected shape names (strings)");
+      bad(file, n, "study.shapes", "expected shape names (strings)");
     ax.labels.push_back(*s);
-    ax.values.push_back(literal(n));
+    ax.values.push_back(*s);
   }
   return ax;
 }
@@ -99,11 +91,11 @@ Axis theta_axis(const toml::table& st, const std::string& file) {
   for (const auto& n : nonempty_array(st, "theta_deg", file, "contact angles in degrees")) {
     auto v = n.value<double>();
     if (!v || n.is_string() || n.is_boolean())
-      bad(where(file, n), "study.theta_deg", "expected numbers (contact angles in degrees)");
+      bad(file, n, "study.theta_deg", "expected numbers (contact angles in degrees)");
     if (!(*v > 0 && *v < 180))
-      bad(where(file, n), "study.theta_deg", fmt::format("{} is outside (0, 180) deg", *v));
+      bad(file, n, "study.theta_deg", fmt::format("{} is outside (0, 180) deg", *v));
     ax.labels.push_back(fmt::format("{}", *v));
-    ax.values.push_back(fmt::format("{}", *v));
+    ax.values.push_back(*v);
   }
   return ax;
 }
@@ -112,21 +104,23 @@ Axis postures_axis(const toml::table& st, const std::string& file) {
   Axis ax{axis_definitions()[2], {}, {}};
   const toml::node* n = st.get("postures");
   if (!n || (n->is_string() && n->value<std::string>() == "all")) {
-    for (int i = 0; i < 12; ++i) ax.values.push_back(std::to_string(i));
-    ax.labels = ax.values;
+    for (int i = 0; i < 12; ++i) {
+      ax.values.push_back(std::int64_t{i});
+      ax.labels.push_back(std::to_string(i));
+    }
     return ax;
   }
   if (!n->is_array())
-    bad(where(file, *n), "study.postures", "expected \"all\" or a list of posture indices 0..11");
+    bad(file, *n, "study.postures", "expected \"all\" or a list of posture indices 0..11");
   for (const auto& e : nonempty_array(st, "postures", file, "posture indices 0..11")) {
     auto v = e.value<int64_t>();
-    if (!e.is_integer() || !v) bad(where(file, e), "study.postures", "expected integers 0..11");
+    if (!e.is_integer() || !v) bad(file, e, "study.postures", "expected integers 0..11");
     if (*v < 0 || *v > 11)
-      bad(where(file, e), "study.postures",
+      bad(file, e, "study.postures",
           fmt::format("{} is outside [0, 11] (the default posture set has 12 postures)", *v));
-    ax.values.push_back(std::to_string(*v));
+    ax.values.push_back(*v);
+    ax.labels.push_back(std::to_string(*v));
   }
-  ax.labels = ax.values;
   return ax;
 }
 
@@ -137,15 +131,15 @@ std::optional<Axis> extra_axis(const AxisDefinition& def, const toml::table& st,
   if (!st.get(def.name)) return std::nullopt;
   Axis ax{def, {}, {}};
   for (const auto& n : nonempty_array(st, def.name, file, "values for " + def.config_key)) {
-    if (n.is_array() || n.is_table()) bad(where(file, n), "study." + def.name, "expected plain values");
+    std::optional<SettingValue> v = setting_value(n);
+    if (!v) bad(file, n, "study." + def.name, "expected plain values");
     Params p = base;
     try {
-      apply_setting(p, def.config_key + "=" + literal(n));
+      set_key(p, def.config_key, *v, {file, line_of(n), ""});
     } catch (const InputError& e) {
-      std::string msg = e.what(), prefix = "--set " + def.config_key + ": ";
-      bad(where(file, n), "study." + def.name, msg.rfind(prefix, 0) == 0 ? msg.substr(prefix.size()) : msg);
+      bad(file, n, "study." + def.name, e.key() + ": " + e.message());
     }
-    ax.values.push_back(literal(n));
+    ax.values.push_back(*v);
     ax.labels.push_back(n.is_string() ? *n.value<std::string>() : literal(n));
   }
   return ax;
@@ -163,19 +157,19 @@ std::vector<CollisionRun> collision_runs(const toml::table& st, const std::strin
   const toml::node* n = st.get("collision_runs");
   if (!n) return out;
   const toml::array* a = n->as_array();
-  if (!a) bad(where(file, *n), "study.collision_runs", "expected [[study.collision_runs]] tables");
+  if (!a) bad(file, *n, "study.collision_runs", "expected [[study.collision_runs]] tables");
   for (const auto& e : *a) {
     const toml::table* t = e.as_table();
-    if (!t) bad(where(file, e), "study.collision_runs", "expected tables {shape, theta_deg, collision_angle_deg}");
+    if (!t) bad(file, e, "study.collision_runs", "expected tables {shape, theta_deg, collision_angle_deg}");
     for (const auto& [k, v] : *t)
       if (k != "shape" && k != "theta_deg" && k != "collision_angle_deg")
-        bad(where(file, v), "study.collision_runs." + std::string(k.str()),
+        bad(file, v, "study.collision_runs." + std::string(k.str()),
             "unknown key (allowed: shape, theta_deg, collision_angle_deg)");
     auto shape = (*t)["shape"].value<std::string>();
     auto theta = (*t)["theta_deg"].value<double>();
     auto phi = (*t)["collision_angle_deg"].value<double>();
     if (!shape || !theta || !phi)
-      bad(where(file, e), "study.collision_runs",
+      bad(file, e, "study.collision_runs",
           "each needs shape (string), theta_deg and collision_angle_deg (numbers)");
     out.push_back({*shape, *theta, *phi});
   }
@@ -199,7 +193,7 @@ const toml::table& study_table(const toml::table& t, const std::string& file) {
   const std::set<std::string> allowed = study_keys();
   for (const auto& [k, v] : *st)
     if (!allowed.count(std::string(k.str())))
-      bad(where(file, v), "study." + std::string(k.str()),
+      bad(file, v, "study." + std::string(k.str()),
           "unknown key (allowed: " + allowed_study_keys() + ")");
   return *st;
 }
@@ -235,7 +229,7 @@ void resolve_shapes(Study& s, const toml::table& st) {
     try {
       s.shapes.push_back(resolve_shape(s.axes[0].labels[i], s.base.particle_diameter_m));
     } catch (const InputError& e) {
-      bad(where(s.file, *a.get(i)), "study.shapes", e.what());
+      bad(s.file, *a.get(i), "study.shapes", e.what());
     }
   }
 }

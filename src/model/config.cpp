@@ -10,15 +10,10 @@
 namespace bubbledem {
 namespace {
 
-void apply_node(Params& p, const std::string& key, const toml::node& node,
-                const std::string& where) {
-  const model::Key* k = model::find_key(key);
-  if (std::string why = model::removed_key(key); !k && !why.empty())
-    throw InputError(where + ": key '" + key + "' " + why);
-  if (!k)
-    throw InputError(where + ": unknown key '" + key + "' (did you mean '" +
-                     model::nearest_key(key) + "'? `bubbledem config --defaults` lists all keys)");
-  k->read(p, node, where);
+std::unique_ptr<toml::node> node_of(const SettingValue& v) {
+  return std::visit([](const auto& x) -> std::unique_ptr<toml::node> {
+    return std::make_unique<toml::value<std::decay_t<decltype(x)>>>(x);
+  }, v);
 }
 
 // Walks nested tables so that [particle] diameter_um = 1 and particle.diameter_um = 1 agree.
@@ -26,11 +21,10 @@ void apply_table(Params& p, const toml::table& t, const std::string& prefix,
                  const std::string& file) {
   for (const auto& [name, node] : t) {
     std::string key = prefix.empty() ? std::string(name.str()) : prefix + "." + std::string(name.str());
-    std::string where = file + ":" + std::to_string(node.source().begin.line);
     if (const auto* sub = node.as_table())
       apply_table(p, *sub, key, file);
     else
-      apply_node(p, key, node, where);
+      set_key(p, key, node, {file, static_cast<int>(node.source().begin.line), key});
   }
 }
 
@@ -44,6 +38,29 @@ std::string json_to_toml_value(const nlohmann::json& v) {
 }
 
 }  // namespace
+
+std::optional<SettingValue> setting_value(const toml::node& n) {
+  if (auto b = n.as_boolean()) return b->get();
+  if (auto i = n.as_integer()) return i->get();
+  if (auto d = n.as_floating_point()) return d->get();
+  if (auto s = n.as_string()) return s->get();
+  return std::nullopt;
+}
+
+void set_key(Params& p, const std::string& key, const toml::node& node, const InputSource& where) {
+  InputSource at{where.file, where.line, key};
+  const model::Key* k = model::find_key(key);
+  if (std::string why = model::removed_key(key); !k && !why.empty())
+    throw InputError(at, "key '" + key + "' " + why);
+  if (!k)
+    throw InputError(at, "unknown key '" + key + "' (did you mean '" + model::nearest_key(key) +
+                             "'? `bubbledem config --defaults` lists all keys)");
+  k->read(p, node, at);
+}
+
+void set_key(Params& p, const std::string& key, const SettingValue& v, const InputSource& where) {
+  set_key(p, key, *node_of(v), where);
+}
 
 void apply_experiment_file(Params& p, const std::string& path) {
   std::ifstream in(path);
@@ -70,7 +87,7 @@ void apply_setting(Params& p, const std::string& assignment) {
   } catch (const toml::parse_error&) {
     t = toml::table{{"v", text}};  // a bare word is a string: --set shape.name=irregular-a
   }
-  apply_node(p, key, *t.get("v"), "--set " + key);
+  set_key(p, key, *t.get("v"), {"--set", 0, key});
 }
 
 void validate(const Params& p) {

@@ -31,11 +31,11 @@ const Range kPositive{0, kInf, true, true};
 const Range kNonNegative{0, kInf, false, true};
 const Range kAny{-kInf, kInf, true, true};
 
-[[noreturn]] void bad(const std::string& where, const std::string& key, const std::string& msg) {
-  throw InputError(where + ": " + key + ": " + msg);
+[[noreturn]] void bad(const InputSource& where, const std::string& key, const std::string& msg) {
+  throw InputError(InputSource{where.file, where.line, key}, msg);
 }
 
-double read_number(const toml::node& n, const std::string& key, const std::string& where) {
+double read_number(const toml::node& n, const std::string& key, const InputSource& where) {
   auto v = n.value<double>();
   if (!v || n.is_boolean() || n.is_string()) bad(where, key, "expected a number");
   if (!std::isfinite(*v)) bad(where, key, "must be a finite number, got " + std::to_string(*v));
@@ -54,7 +54,7 @@ double in_unit(double si, double scale) {
 Key number(std::string name, std::string unit, double Params::*field, double scale, Range r,
            std::string description) {
   Key k{name, unit, r.text(), std::move(description), nullptr, nullptr};
-  k.read = [=](Params& p, const toml::node& n, const std::string& where) {
+  k.read = [=](Params& p, const toml::node& n, const InputSource& where) {
     double v = read_number(n, name, where);
     if (!r.contains(v))
       bad(where, name, "value " + std::to_string(v) + " is outside the allowed range " + r.text());
@@ -67,7 +67,7 @@ Key number(std::string name, std::string unit, double Params::*field, double sca
 Key optional_number(std::string name, std::string unit, std::optional<double> Params::*field,
                     double scale, Range r, std::string description) {
   Key k{name, unit, r.text() + " or \"table2\"", std::move(description), nullptr, nullptr};
-  k.read = [=](Params& p, const toml::node& n, const std::string& where) {
+  k.read = [=](Params& p, const toml::node& n, const InputSource& where) {
     if (n.is_string() && n.value<std::string>() == "table2") {
       p.*field = std::nullopt;
       return;
@@ -89,7 +89,7 @@ Key choice(std::string name, E Params::*field, std::vector<std::pair<std::string
   std::string names;
   for (auto& [s, e] : options) names += (names.empty() ? "" : " | ") + ("\"" + s + "\"");
   Key k{name, "", names, std::move(description), nullptr, nullptr};
-  k.read = [=](Params& p, const toml::node& n, const std::string& where) {
+  k.read = [=](Params& p, const toml::node& n, const InputSource& where) {
     auto s = n.value<std::string>();
     if (!n.is_string() || !s) bad(where, name, "expected one of " + names);
     for (auto& [text, e] : options)
@@ -112,7 +112,7 @@ Key force_switch(Force f) {
   int i = static_cast<int>(f);
   Key k{name, "", "true | false", std::string("apply the ") + force_name(f) + " force",
         nullptr, nullptr};
-  k.read = [=](Params& p, const toml::node& n, const std::string& where) {
+  k.read = [=](Params& p, const toml::node& n, const InputSource& where) {
     if (!n.is_boolean()) bad(where, name, "expected true or false");
     p.forces_on[i] = *n.value<bool>();
   };
@@ -124,7 +124,7 @@ Key shape_key() {
   Key k{"shape.name", "", "\"sphere\" | shipped mesh name | mesh path",
         "the particle: the analytic sphere, a mesh in assets/meshes, or a mesh file", nullptr,
         nullptr};
-  k.read = [](Params& p, const toml::node& n, const std::string& where) {
+  k.read = [](Params& p, const toml::node& n, const InputSource& where) {
     auto s = n.value<std::string>();
     if (!n.is_string() || !s || s->empty()) bad(where, "shape.name", "expected a non-empty string");
     p.shape = *s;
@@ -137,7 +137,7 @@ Key posture_key() {
   Key k{"release.posture", "", "[0, 11]",
         "index of the release orientation in the default posture set (ignored for the sphere)",
         nullptr, nullptr};
-  k.read = [](Params& p, const toml::node& n, const std::string& where) {
+  k.read = [](Params& p, const toml::node& n, const InputSource& where) {
     auto v = n.value<int64_t>();
     if (!n.is_integer() || !v) bad(where, "release.posture", "expected an integer in [0, 11]");
     if (*v < 0 || *v > 11)
@@ -153,7 +153,7 @@ Key critical_thickness_key() {
         "film rupture thickness h_crit: Schulze's correlation 23.3[1000(1-cos theta)]^0.16 nm, "
         "or a fixed thickness",
         nullptr, nullptr};
-  k.read = [](Params& p, const toml::node& n, const std::string& where) {
+  k.read = [](Params& p, const toml::node& n, const InputSource& where) {
     if (n.is_string()) {
       if (n.value<std::string>() != "schulze")
         bad(where, "film.critical_thickness_nm", "expected \"schulze\" or a thickness in nm");
@@ -177,7 +177,7 @@ Key orientation_key() {
   Key k{name, "", "\"posture\" | [w, x, y, z] (non-zero)",
         "release orientation as a quaternion body -> world; overrides release.posture", nullptr,
         nullptr};
-  k.read = [=](Params& p, const toml::node& n, const std::string& where) {
+  k.read = [=](Params& p, const toml::node& n, const InputSource& where) {
     if (n.is_string() && n.value<std::string>() == "posture") {
       p.release_orientation_wxyz = std::nullopt;
       return;

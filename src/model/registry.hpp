@@ -7,13 +7,14 @@
 #include <toml++/toml.h>
 #include <vector>
 
+#include "bubbledem/error.hpp"
 #include "bubbledem/params.hpp"
 
 namespace bubbledem::model {
 
 struct Key {
   std::string name, unit, range, description;
-  std::function<void(Params&, const toml::node&, const std::string& where)> read;
+  std::function<void(Params&, const toml::node&, const InputSource& where)> read;
   std::function<nlohmann::json(const Params&)> write;  // in the key's unit
 };
 

@@ -97,9 +97,10 @@ void add_film_forces(Builder& b, const Params& p, const Derived& d, double h) {
 // rounded hull; lubrication from Reynolds' squeeze film at the actual gap (R_eff instead of
 // R*), acting along the film's pressure-weighted direction through its pressure centre.
 void add_surface_film_forces(Builder& b, const Params& p, const Derived& d,
-                             const SurfaceFilm& surface, const ParticleState& s, const Gap& gap) {
+                             const SurfaceFilm& surface, SeiCache* cache, const ParticleState& s,
+                             const Gap& gap) {
   double h = gap.h_m, h_s = std::max(h, p.surface_force_cutoff_m);
-  SurfaceFilmForces f = surface_film_forces(p, d, surface, s.x, gap);
+  SurfaceFilmForces f = surface_film_forces(p, d, surface, cache, s.x, gap);
   b.a.lubrication_radius_m = f.lubrication_radius_m;
   const Vector3d& m = f.pressure_direction;
   b.a.J_lubrication << m.transpose(), (f.pressure_centre - s.x).cross(m).transpose();
@@ -137,7 +138,8 @@ void add_attached_forces(Builder& b, const Params& p, const Derived& d, const Fi
 }  // namespace
 
 ForceAssembly assemble_forces(const Params& p, const Derived& d, const ParticleState& s,
-                              const Gap& gap, const FilmState& film, const SurfaceFilm* surface) {
+                              const Gap& gap, const FilmState& film, const SurfaceFilm* surface,
+                              SeiCache* cache) {
   ForceAssembly a;
   Vector3d r = gap.c - s.x;
   a.J << gap.n.transpose(), r.cross(gap.n).transpose();
@@ -147,7 +149,7 @@ ForceAssembly assemble_forces(const Params& p, const Derived& d, const ParticleS
   if (film.attached)
     add_attached_forces(b, p, d, film, gap);
   else if (surface && surface->geometry)
-    add_surface_film_forces(b, p, d, *surface, s, gap);
+    add_surface_film_forces(b, p, d, *surface, cache, s, gap);
   else
     add_film_forces(b, p, d, gap.h_m);
   return a;

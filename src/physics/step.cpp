@@ -81,14 +81,9 @@ void advance_about_bubble(Eigen::Vector3d& x, Eigen::Vector3d& v_new,
 // Stage "forces": every law at the start of the step, Euler's gyroscopic torque
 // -omega x (I omega) (explicit) and the fictitious forces of the motion about the bubble.
 ForceAssembly stage_forces(const Model& m, State& s, const ParticleState& p, const Mat6& M) {
-  SurfaceFilm surface;
-  if (m.surface) {
-    surface.geometry = m.surface.get();
-    surface.cache = &s.sei_cache;
-    surface.rotation = s.rotation();
-  }
+  SurfaceFilm surface{m.surface.get(), m.surface ? s.rotation() : Eigen::Matrix3d::Identity()};
   ForceAssembly a = assemble_forces(m.params, m.derived, p, s.gap, s.film,
-                                    m.surface ? &surface : nullptr);
+                                    m.surface ? &surface : nullptr, &s.sei_cache);
   Eigen::Vector3d Iw = M.bottomRightCorner<3, 3>() * p.omega;
   a.F.tail<3>() -= p.omega.cross(Iw);
   a.F.head<3>() += spherical_frame_force(p.x, p.v, m.derived.mass_kg);

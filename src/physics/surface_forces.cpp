@@ -121,12 +121,12 @@ void integrate_into(const Params& p, const Derived& d, const SurfaceFilm& film,
 }  // namespace
 
 SurfaceFilmForces surface_film_forces(const Params& p, const Derived& d, const SurfaceFilm& film,
-                                      const Eigen::Vector3d& x, const Gap& gap) {
+                                      SeiCache* cache, const Eigen::Vector3d& x, const Gap& gap) {
   SurfaceFilmForces out;
   if (gap.h_m >= d.h_L) return out;
   const double h = std::max(gap.h_m, p.surface_force_cutoff_m);
   SeiCache local;  // without a cache: a fresh integration, kept for this call only
-  SeiCache& c = film.cache ? *film.cache : local;
+  SeiCache& c = cache ? *cache : local;
   local.extent_m = 0, local.gap_fraction = 0;
   Eigen::Matrix3d turn = Eigen::Matrix3d::Identity();
   if (reusable(c, film, x, h)) {

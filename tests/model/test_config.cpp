@@ -1,6 +1,7 @@
 // Experiment files and --set: unknown keys, ranges, NaN, types, and the round trip.
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 
@@ -93,5 +94,51 @@ TEST_CASE("every key is documented with a unit-bearing name or a unitless range"
     INFO(d.key);
     CHECK_FALSE(d.description.empty());
     CHECK_FALSE(d.range.empty());
+  }
+}
+
+TEST_CASE("typed values set keys without text, exactly as the same value read from TOML", "[config]") {
+  Params typed, parsed;
+  const double theta = 0.1 + 55.3;  // not a short decimal: any text round trip would show
+  set_key(typed, "chemistry.contact_angle_deg", theta, {"--theta-deg"});
+  set_key(typed, "release.posture", std::int64_t{7}, {"--posture"});
+  set_key(typed, "shape.name", std::string("irregular-b"), {"--shape"});
+  set_key(typed, "forces.drag", false, {"test"});
+  char text[64];
+  std::snprintf(text, sizeof text, "chemistry.contact_angle_deg=%.17g", theta);
+  apply_setting(parsed, text);
+  apply_setting(parsed, "release.posture=7");
+  apply_setting(parsed, "shape.name=irregular-b");
+  apply_setting(parsed, "forces.drag=false");
+  CHECK(params_to_toml(typed) == params_to_toml(parsed));
+  CHECK(typed.contact_angle_rad == parsed.contact_angle_rad);
+  // An integer where a number is wanted is that number; a number where an integer is wanted
+  // is refused.
+  set_key(typed, "particle.diameter_um", std::int64_t{80}, {"test"});
+  CHECK(typed.particle_diameter_m == 80 * 1e-6);
+  CHECK_THROWS_AS(set_key(typed, "release.posture", 3.5, {"--posture"}), InputError);
+}
+
+TEST_CASE("an input error carries its file, line and key as fields", "[config]") {
+  Params p;
+  std::string path = temp_file("fields.toml", "[particle]\n\ndensity_kg_m3 = -1\n");
+  try {
+    apply_experiment_file(p, path);
+    FAIL("no error");
+  } catch (const InputError& e) {
+    CHECK(e.file() == path);
+    CHECK(e.line() == 3);
+    CHECK(e.key() == "particle.density_kg_m3");
+    CHECK_THAT(e.message(), Contains("outside the allowed range"));
+    CHECK(std::string(e.what()) == path + ":3: particle.density_kg_m3: " + e.message());
+  }
+  try {
+    set_key(p, "liquid.viscosity_Pa_s", -2.0, {"--set"});
+    FAIL("no error");
+  } catch (const InputError& e) {
+    CHECK(e.file() == "--set");
+    CHECK(e.line() == 0);
+    CHECK(e.key() == "liquid.viscosity_Pa_s");
+    CHECK(std::string(e.what()) == "--set liquid.viscosity_Pa_s: " + e.message());
   }
 }

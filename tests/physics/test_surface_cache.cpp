@@ -31,7 +31,7 @@ struct Setup {
   SurfaceFilmForces at(double h, double polar, double follow, SeiCache* cache,
                        double* gap_m = nullptr) const {
     Eigen::Matrix3d orbit = Eigen::AngleAxisd(polar, Eigen::Vector3d::UnitY()).toRotationMatrix();
-    SurfaceFilm film{&geometry, Eigen::AngleAxisd(follow * polar, Eigen::Vector3d::UnitY()) * rotation, cache};
+    SurfaceFilm film{&geometry, Eigen::AngleAxisd(follow * polar, Eigen::Vector3d::UnitY()) * rotation};
     // The closest point: the lowest support point along the direction to the bubble centre.
     Eigen::Vector3d down = orbit * Eigen::Vector3d(0, 0, -1);
     double support = 0;
@@ -40,7 +40,7 @@ struct Setup {
     double exact = rounded_hull_gap(geometry, film.rotation, x, p.bubble_radius_m);
     if (gap_m) *gap_m = exact;
     Gap gap{exact, x + down * (support + p.edge_radius_m), -down};
-    return surface_film_forces(p, d, film, x, gap);
+    return surface_film_forces(p, d, film, cache, x, gap);
   }
 };
 }  // namespace

@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "bubbledem/config.hpp"
 #include "bubbledem/params.hpp"
 #include "bubbledem/shape.hpp"
 
@@ -33,7 +34,7 @@ const std::vector<AxisDefinition>& axis_definitions();
 
 struct Axis {
   AxisDefinition def;
-  std::vector<std::string> values;  // as TOML literals: "\"irregular-a\"", "55.4", "3"
+  std::vector<SettingValue> values;  // "irregular-a", 55.4, 3
   std::vector<std::string> labels;  // as shown: "irregular-a", "55.4", "3"
 };
 

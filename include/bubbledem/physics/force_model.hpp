@@ -51,11 +51,12 @@ struct ForceAssembly {
 };
 
 // With `surface` (film.model = "surface", a polyhedron), the film forces before rupture come
-// from surface element integration over the rounded hull (surface_forces.hpp); without it,
-// MODEL.md's laws with R* at the closest point.
+// from surface element integration over the rounded hull (surface_forces.hpp), reusing
+// integrations through `cache` when given; without it, docs/model.md's laws with R* at the
+// closest point.
 ForceAssembly assemble_forces(const Params& p, const Derived& d, const ParticleState& s,
                               const Gap& gap, const FilmState& film,
-                              const SurfaceFilm* surface = nullptr);
+                              const SurfaceFilm* surface = nullptr, SeiCache* cache = nullptr);
 
 // Re-evaluates the lubrication coefficient at the gap h + v_n dt / 2 (kept above h / 2).
 void use_midpoint_gap(ForceAssembly& a, const Params& p, const Derived& d, double h, double v_n,

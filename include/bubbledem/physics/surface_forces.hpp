@@ -49,12 +49,10 @@ struct SeiCache {
   long reused = 0, integrated = 0, far_integrated = 0;
 };
 
-// What the simulation holds for the surface model: the shape's geometry, the pose and the
-// reuse cache.
+// The surface model's particle: the shape's geometry (the Model's) and its pose.
 struct SurfaceFilm {
   const SurfaceGeometry* geometry = nullptr;
   Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();  // body -> world
-  SeiCache* cache = nullptr;
 };
 
 struct SurfaceFilmForces {
@@ -71,7 +69,9 @@ struct SurfaceFilmForces {
 
 SeiLaws sei_laws(const Params& p, const Derived& d);
 
+// With a cache (the trajectory's, in its State) an integration is reused as above; without
+// one, every call integrates afresh.
 SurfaceFilmForces surface_film_forces(const Params& p, const Derived& d, const SurfaceFilm& film,
-                                      const Eigen::Vector3d& x, const Gap& gap);
+                                      SeiCache* cache, const Eigen::Vector3d& x, const Gap& gap);
 
 }  // namespace bubbledem
