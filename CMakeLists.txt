@@ -21,7 +21,8 @@ pkg_check_modules(OSMESA IMPORTED_TARGET osmesa)
 find_package(PNG)
 
 file(GLOB_RECURSE BUBBLEDEM_SOURCES CONFIGURE_DEPENDS
-  src/base/*.cpp src/model/*.cpp src/geometry/*.cpp src/physics/*.cpp src/experiment/*.cpp src/io/*.cpp)
+  src/base/*.cpp src/model/*.cpp src/geometry/*.cpp src/physics/*.cpp src/run/*.cpp src/study/*.cpp
+  src/io/*.cpp)
 add_library(bubbledem_core ${BUBBLEDEM_SOURCES})
 target_include_directories(bubbledem_core PUBLIC include PRIVATE src)
 # -Wno-restrict: GCC 12 false positive in std::string concatenation (GCC bug 105329).
@@ -70,3 +71,8 @@ target_compile_definitions(bubbledem_tests PRIVATE
   BUBBLEDEM_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 add_dependencies(bubbledem_tests bubbledem)
 catch_discover_tests(bubbledem_tests)
+# The source tree's layers and file sizes (tools/check_layers.py).
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME "layout: every include goes down the layers, no file over 400 lines"
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_layers.py
+                 ${CMAKE_CURRENT_SOURCE_DIR})

@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "bubbledem/config.hpp"
-#include "bubbledem/experiment/trajectory.hpp"
+#include "bubbledem/run/trajectory.hpp"
 #include "bubbledem/physics/gap.hpp"
 
 using namespace bubbledem;

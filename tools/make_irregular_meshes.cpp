@@ -49,7 +49,7 @@ struct Habit {
   double t_max;
 };
 
-// The six particles, in the order of MODEL.md section 7 (sphericity decreasing).
+// The six particles, in the order of docs/model.md section 7 (sphericity decreasing).
 const Habit kHabits[] = {
     {"irregular-a", "stubby pentagonal prism, chipped", 0.856, 101, 5, 2, 10, 0.86, {0, 0, 1}, 4},
     {"irregular-b", "thick tabular plate, hexagonal outline", 0.833, 202, 6, 2, 6, 0.90, {0, 0, -1}, 4},

@@ -35,7 +35,7 @@ STAGES = {
 SHAPE_ORDER = ["sphere"] + [f"irregular-{c}" for c in "abcdef"]
 THETA_COLORS = {35.6: "#1f77b4", 55.4: "#2ca02c", 85.7: "#d62728"}
 
-# MODEL.md section 10: the values the paper gives directly (all at theta = 55.4 deg).
+# docs/model.md section 10: the values the paper gives directly (all at theta = 55.4 deg).
 PAPER = {
     "phi_c": {("irregular-a", 55.4): 51.12, ("irregular-f", 55.4): 57.73},
     "phi_c_fig10": {("irregular-e", 55.4): 45.30},
@@ -211,7 +211,7 @@ def figure5(run, out_dir, formats):
     hc = p.get("film.critical_thickness_nm")
     if not isinstance(hc, (int, float)):
         theta = math.radians(p.get("chemistry.contact_angle_deg", 55.4))
-        hc = 23.3 * (1000 * (1 - math.cos(theta))) ** 0.16  # Schulze, MODEL.md section 4
+        hc = 23.3 * (1000 * (1 - math.cos(theta))) ** 0.16  # Schulze, docs/model.md section 4
     ax.axhline(hc, color="#c00", ls="--", lw=1, label=f"$h_{{crit}}$ = {hc:.1f} nm")
     ax.set_xlim(run["t_ms"][0], t[-1] + 0.08 * (t[-1] - run["t_ms"][0]))  # up to rupture
     ax.set_xlabel("time (ms)")

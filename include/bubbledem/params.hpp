@@ -4,10 +4,11 @@
 #include <array>
 #include <optional>
 #include <string>
+#include <numbers>
 
 namespace bubbledem {
 
-// The force laws of MODEL.md section 3, in its order; each can be switched off.
+// The force laws of docs/model.md section 3, in its order; each can be switched off.
 enum class Force {
   gravity,
   buoyancy,
@@ -24,9 +25,12 @@ enum class Force {
 constexpr int kForceCount = static_cast<int>(Force::count);
 const char* force_name(Force f);
 
+// The size of the default posture set (geometry/postures.hpp): release.posture is 0..11.
+constexpr int kPostureCount = 12;
+
 enum class StepMode { adaptive, fixed };
 enum class StopAt { rest, stable_tpcl, rupture };  // "rest" | "E" | "D"
-// film.model: "paper" (MODEL.md, the default) | "surface" (docs/surface_model.md: surface
+// film.model: "paper" (docs/model.md, the default) | "surface" (docs/surface_model.md: surface
 // element integration over the rounded hull, lubrication with the local gap geometry).
 enum class FilmModel { paper, surface };
 
@@ -57,8 +61,8 @@ struct Params {
   double debye_length_m = 96 * 1e-9;
   double relative_permittivity = 78.5;
 
-  // Chemistry (MODEL.md Table 2 supplies these for its three contact angles).
-  double contact_angle_rad = 55.4 * (3.14159265358979323846 / 180);
+  // Chemistry (docs/model.md Table 2 supplies these for its three contact angles).
+  double contact_angle_rad = 55.4 * (std::numbers::pi / 180);
   std::optional<double> particle_potential_V;
   std::optional<double> hamaker_J;
   std::optional<double> hydrophobic_constant_J;
@@ -96,7 +100,7 @@ struct Params {
   // Output.
   double sample_interval_s = 1e-4;
 
-  // Critical-offset search (MODEL.md section 6). The bisection runs on a grid of
+  // Critical-offset search (docs/model.md section 6). The bisection runs on a grid of
   // critical_tolerance_m, so its answer does not depend on where the bracket started;
   // 0.25 um is about 0.03 deg of collision angle (dphi/dx0 ~ 0.13 deg/um for the sphere).
   double critical_tolerance_m = 0.25e-6;
@@ -130,7 +134,7 @@ struct Derived {
 void resolve_chemistry(Params& p);
 Derived derive(const Params& p, double equivalent_radius_m);
 
-// Schulze's correlation, MODEL.md section 4: h_crit = 23.3 [1000 (1 - cos theta)]^0.16 nm.
+// Schulze's correlation, docs/model.md section 4: h_crit = 23.3 [1000 (1 - cos theta)]^0.16 nm.
 double schulze_critical_thickness_m(double contact_angle_rad);
 
 }  // namespace bubbledem

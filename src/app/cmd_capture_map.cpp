@@ -6,14 +6,15 @@
 #include <cstdio>
 #include <memory>
 #include <optional>
+#include <numbers>
 
 #include "app/commands.hpp"
 #include "app/run_options.hpp"
 #include "bubbledem/error.hpp"
-#include "bubbledem/experiment/capture_map.hpp"
-#include "bubbledem/experiment/task_pool.hpp"
+#include "bubbledem/run/capture_map.hpp"
+#include "bubbledem/base/task_pool.hpp"
 #include "bubbledem/shape.hpp"
-#include "bubbledem/io/files.hpp"
+#include "bubbledem/base/files.hpp"
 #include "bubbledem/render/capture_map_image.hpp"
 
 namespace bubbledem::app {
@@ -44,7 +45,7 @@ std::function<void(int, int)> progress() {
 std::string title(const Params& p, const Shape& shape) {
   return fmt::format("{}{}, theta {:.1f} deg, film model {}", shape.name,
                      shape.is_sphere ? "" : fmt::format(" posture {}", p.posture),
-                     p.contact_angle_rad * 180 / 3.14159265358979323846,
+                     p.contact_angle_rad * 180 / std::numbers::pi,
                      p.film_model == FilmModel::paper ? "paper" : "surface");
 }
 
@@ -54,7 +55,7 @@ void run(const MapCli& cli) {
                      "bubble's axis); choose the rays with --azimuths");
   Params p = cli.run.resolve();
   Shape shape = resolve_shape(p.shape, p.particle_diameter_m);
-  CaptureMapOptions o{cli.azimuths, cli.jobs > 0 ? cli.jobs : study::hardware_jobs(), progress()};
+  CaptureMapOptions o{cli.azimuths, cli.jobs > 0 ? cli.jobs : hardware_jobs(), progress()};
   CaptureMap m = compute_capture_map(p, shape, o);
   render::Image img = render::capture_map_image(m, title(p, shape));
   const std::string& out = cli.run.out;

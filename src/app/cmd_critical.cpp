@@ -1,20 +1,21 @@
 // `bubbledem critical`: the critical release offset, angle, capture probability and induction
-// time of one shape at one contact angle, for one posture or all (MODEL.md section 6).
+// time of one shape at one contact angle, for one posture or all (docs/model.md section 6).
 #include <fmt/format.h>
 
 #include <cstdio>
 #include <memory>
+#include <numbers>
 
 #include "app/commands.hpp"
 #include "app/run_options.hpp"
 #include "bubbledem/config.hpp"
 #include "bubbledem/error.hpp"
-#include "bubbledem/experiment/critical.hpp"
-#include "bubbledem/experiment/records.hpp"
-#include "bubbledem/experiment/study_tables.hpp"
-#include "bubbledem/experiment/task_pool.hpp"
+#include "bubbledem/run/critical.hpp"
+#include "bubbledem/study/records.hpp"
+#include "bubbledem/study/study_tables.hpp"
+#include "bubbledem/base/task_pool.hpp"
 #include "bubbledem/geometry/postures.hpp"
-#include "bubbledem/io/files.hpp"
+#include "bubbledem/base/files.hpp"
 #include "bubbledem/io/run_writer.hpp"
 
 namespace bubbledem::app {
@@ -29,11 +30,15 @@ struct CriticalCli {
 std::vector<int> postures_of(const std::string& text, const Shape& shape, const Params& p) {
   if (shape.is_sphere) return {0};
   if (text.empty()) return {p.posture};
-  if (text == "all") return {0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11};
+  if (text == "all") {
+    std::vector<int> all(kPostureCount);
+    for (int i = 0; i < kPostureCount; ++i) all[i] = i;
+    return all;
+  }
   try {
     size_t used = 0;
     int i = std::stoi(text, &used);
-    if (used == text.size() && i >= 0 && i <= 11) return {i};
+    if (used == text.size() && i >= 0 && i < kPostureCount) return {i};
   } catch (const std::exception&) {
   }
   throw InputError("--posture '" + text + "': expected an index 0..11 or \"all\"");
@@ -49,7 +54,7 @@ struct Found {
 std::vector<Found> search(const Params& base, const Shape& shape, const std::vector<int>& postures,
                           int jobs) {
   std::vector<Found> found(postures.size());
-  std::vector<study::Task> tasks;
+  std::vector<Task> tasks;
   for (size_t i = 0; i < postures.size(); ++i) {
     bool guessed = i > 0 && base.critical_scan_step_m == 0;
     std::optional<int> after = guessed ? std::optional<int>(0) : std::nullopt;
@@ -61,7 +66,7 @@ std::vector<Found> search(const Params& base, const Shape& shape, const std::vec
                        found[i] = {postures[i], find_critical(p, shape, o)};
                      }});
   }
-  study::run_tasks(tasks, jobs);
+  run_tasks(tasks, jobs);
   return found;
 }
 
@@ -106,7 +111,7 @@ nlohmann::json critical_json(const Params& p, const Shape& shape, const std::vec
   }
   j["shape"] = shape.name;
   j["sphericity"] = shape.sphericity();
-  j["theta_deg"] = p.contact_angle_rad * 180 / 3.14159265358979323846;
+  j["theta_deg"] = p.contact_angle_rad * 180 / std::numbers::pi;
   j["tolerance_um"] = p.critical_tolerance_m * 1e6;
   j["parameters"] = params_to_json(p);
   return j;
@@ -134,7 +139,7 @@ void run(const CriticalCli& cli) {
   Params p = cli.run.resolve();
   Shape shape = resolve_shape(p.shape, p.particle_diameter_m);
   std::vector<int> postures = postures_of(cli.posture, shape, p);
-  std::vector<Found> found = search(p, shape, postures, cli.jobs > 0 ? cli.jobs : study::hardware_jobs());
+  std::vector<Found> found = search(p, shape, postures, cli.jobs > 0 ? cli.jobs : hardware_jobs());
   const std::string& out = cli.run.out;
   io::ensure_directory(out);
   for (const auto& f : found) {

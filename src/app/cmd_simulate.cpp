@@ -4,12 +4,13 @@
 #include <chrono>
 #include <cstdio>
 #include <memory>
+#include <numbers>
 
 #include "app/commands.hpp"
 #include "app/run_options.hpp"
 #include "bubbledem/error.hpp"
-#include "bubbledem/experiment/collision_angle.hpp"
-#include "bubbledem/experiment/trajectory.hpp"
+#include "bubbledem/run/collision_angle.hpp"
+#include "bubbledem/run/trajectory.hpp"
 #include "bubbledem/io/run_writer.hpp"
 #include "bubbledem/io/vtk_writer.hpp"
 
@@ -32,7 +33,7 @@ void print_summary(const TrajectoryResult& r, const std::string& out) {
     return s ? fmt::format("{:.3f} ms", s->t_s * 1e3) : std::string("-");
   };
   std::printf("shape %s, theta %.1f deg, x0 %.2f um: %s (%s)\n", r.shape_name.c_str(),
-              r.params.contact_angle_rad * 180 / 3.14159265358979323846, r.params.x0_m * 1e6,
+              r.params.contact_angle_rad * 180 / std::numbers::pi, r.params.x0_m * 1e6,
               r.captured ? "captured" : "not captured", r.end_reason.c_str());
   std::printf("  terminal velocity   %.3f mm/s\n", r.terminal_velocity_m_s * 1e3);
   if (auto phi = r.collision_angle_deg())

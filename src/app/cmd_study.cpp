@@ -1,13 +1,13 @@
-// `bubbledem study STUDY.toml --out DIR [--jobs N]`: the paper's study (MODEL.md section 6).
+// `bubbledem study STUDY.toml --out DIR [--jobs N]`: the paper's study (docs/model.md section 6).
 #include <chrono>
 #include <cstdio>
 #include <memory>
 
 #include "app/commands.hpp"
 #include "bubbledem/error.hpp"
-#include "bubbledem/experiment/progress.hpp"
-#include "bubbledem/experiment/study_runner.hpp"
-#include "bubbledem/experiment/task_pool.hpp"
+#include "bubbledem/study/progress.hpp"
+#include "bubbledem/study/study_runner.hpp"
+#include "bubbledem/base/task_pool.hpp"
 
 namespace bubbledem::app {
 namespace {
@@ -19,7 +19,7 @@ struct StudyOptions {
 
 void run(const StudyOptions& o) {
   study::Study s = study::load_study(o.file);  // every check before anything is written
-  study::RunSettings rs{o.out, o.jobs > 0 ? o.jobs : study::hardware_jobs(),
+  study::RunSettings rs{o.out, o.jobs > 0 ? o.jobs : hardware_jobs(),
                         study::stderr_is_terminal()};
   auto t0 = std::chrono::steady_clock::now();
   study::RunTotals t = study::run_study(s, rs);

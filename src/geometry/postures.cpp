@@ -1,5 +1,6 @@
 // The default posture set: each principal axis down in both senses, twisted 0 and 90 deg.
 #include "bubbledem/geometry/postures.hpp"
+#include "bubbledem/params.hpp"
 
 #include <array>
 #include <cmath>
@@ -14,6 +15,7 @@ using Eigen::Vector3d;
 
 constexpr double kHalfPi = std::numbers::pi / 2;
 constexpr std::array<double, 2> kTwistsDeg = {0.0, 90.0};
+static_assert(3 * 2 * kTwistsDeg.size() == kPostureCount, "three axes, two senses, the twists");
 
 // A rotation taking the body axis (index, sense) to world -z.
 Quaterniond axis_down(int axis, int sense) {

@@ -1,6 +1,6 @@
 // Principal axes: eigenvectors of the symmetric inertia tensor (Eigen's SelfAdjointEigenSolver,
 // which returns eigenvalues in ascending order), with deterministic signs.
-#include "bubbledem/geometry/principal_frame.hpp"
+#include "geometry/principal_frame.hpp"
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>

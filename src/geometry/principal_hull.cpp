@@ -4,7 +4,7 @@
 #include <numbers>
 
 #include "bubbledem/geometry/mass_properties.hpp"
-#include "bubbledem/geometry/principal_frame.hpp"
+#include "geometry/principal_frame.hpp"
 
 namespace bubbledem::geometry {
 

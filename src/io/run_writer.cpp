@@ -3,14 +3,15 @@
 #include <cmath>
 #include <cstdio>
 #include <sstream>
+#include <numbers>
 
 #include "bubbledem/config.hpp"
-#include "bubbledem/io/files.hpp"
+#include "bubbledem/base/files.hpp"
 
 namespace bubbledem::io {
 namespace {
 
-constexpr double kRadToDeg = 180 / 3.14159265358979323846;
+constexpr double kRadToDeg = 180 / std::numbers::pi;
 
 std::string event_label(const TrajectoryResult& r, double t) {
   std::string out;

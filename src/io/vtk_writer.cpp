@@ -7,15 +7,15 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <numbers>
 
 #include "bubbledem/error.hpp"
-#include "bubbledem/io/files.hpp"
+#include "bubbledem/base/files.hpp"
 
 namespace bubbledem::io {
 namespace {
 
 namespace fs = std::filesystem;
-constexpr double kPi = 3.14159265358979323846;
 
 std::string num(double v) {
   char buf[32];
@@ -50,7 +50,7 @@ PolyData uv_sphere(double radius, int rings, int segments) {
   pd.points.push_back({0, 0, radius});
   for (int i = 1; i < rings; ++i)
     for (int j = 0; j < segments; ++j) {
-      const double t = kPi * i / rings, p = 2 * kPi * j / segments;
+      const double t = std::numbers::pi * i / rings, p = 2 * std::numbers::pi * j / segments;
       pd.points.push_back(radius * Eigen::Vector3d(std::sin(t) * std::cos(p),
                                                    std::sin(t) * std::sin(p), std::cos(t)));
     }

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <sstream>
+#include <numbers>
 
 #include "bubbledem/error.hpp"
 
@@ -18,19 +19,18 @@ namespace {
 struct Table2Row {
   double theta_deg, psi_p_mV, A_J, K_J;
 };
-// MODEL.md section 1, the paper's Table 2.
+// docs/model.md section 1, the paper's Table 2.
 constexpr Table2Row kTable2[] = {
     {35.6, -28.6, 9.32e-22, 0},
     {55.4, -25.2, 8.75e-21, 2.62e-19},
     {85.7, -28.6, 9.32e-22, 0},
 };
-constexpr double kPi = 3.14159265358979323846;
 }  // namespace
 
 void resolve_chemistry(Params& p) {
   bool complete = p.particle_potential_V && p.hamaker_J && p.hydrophobic_constant_J;
   if (complete) return;
-  double theta_deg = p.contact_angle_rad * 180 / kPi;
+  double theta_deg = p.contact_angle_rad * 180 / std::numbers::pi;
   for (const auto& row : kTable2) {
     if (std::abs(theta_deg - row.theta_deg) < 1e-6) {
       if (!p.particle_potential_V) p.particle_potential_V = row.psi_p_mV * 1e-3;
@@ -54,7 +54,7 @@ Derived derive(const Params& p, double R) {
   Derived d;
   d.R = R;
   d.R_star = R * p.bubble_radius_m / (R + p.bubble_radius_m);
-  d.mass_kg = 4.0 / 3.0 * kPi * R * R * R * p.particle_density_kg_m3;
+  d.mass_kg = 4.0 / 3.0 * std::numbers::pi * R * R * R * p.particle_density_kg_m3;
   d.h_L = p.lubrication_range_diameters * 2 * R;
   d.h_crit = p.critical_thickness_m ? *p.critical_thickness_m
                                     : schulze_critical_thickness_m(p.contact_angle_rad);
@@ -63,10 +63,10 @@ Derived derive(const Params& p, double R) {
   d.psi_b_V = p.bubble_potential_V;
   d.A_J = p.hamaker_J.value_or(0);
   d.K_J = p.hydrophobic_constant_J.value_or(0);
-  // MODEL.md force 8 (paper eq. 15 with the sign that makes eta positive).
+  // docs/model.md force 8 (paper eq. 15 with the sign that makes eta positive).
   double ln_e = std::log(p.restitution);
   d.eta_N_s_m = -2 * ln_e * std::sqrt(d.mass_kg * p.contact_stiffness_N_m) /
-                std::sqrt(kPi * kPi + ln_e * ln_e);
+                std::sqrt(std::numbers::pi * std::numbers::pi + ln_e * ln_e);
   return d;
 }
 

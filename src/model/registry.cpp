@@ -6,13 +6,14 @@
 #include <cstdio>
 #include <cstdlib>
 #include <sstream>
+#include <numbers>
 
 #include "bubbledem/error.hpp"
 
 namespace bubbledem::model {
 namespace {
 
-constexpr double kDeg = 3.14159265358979323846 / 180;
+constexpr double kDeg = std::numbers::pi / 180;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 struct Range {
@@ -134,14 +135,15 @@ Key shape_key() {
 }
 
 Key posture_key() {
-  Key k{"release.posture", "", "[0, 11]",
+  const std::string range = "[0, " + std::to_string(kPostureCount - 1) + "]";
+  Key k{"release.posture", "", range,
         "index of the release orientation in the default posture set (ignored for the sphere)",
         nullptr, nullptr};
-  k.read = [](Params& p, const toml::node& n, const InputSource& where) {
+  k.read = [range](Params& p, const toml::node& n, const InputSource& where) {
     auto v = n.value<int64_t>();
-    if (!n.is_integer() || !v) bad(where, "release.posture", "expected an integer in [0, 11]");
-    if (*v < 0 || *v > 11)
-      bad(where, "release.posture", std::to_string(*v) + " is outside the allowed range [0, 11]");
+    if (!n.is_integer() || !v) bad(where, "release.posture", "expected an integer in " + range);
+    if (*v < 0 || *v >= kPostureCount)
+      bad(where, "release.posture", std::to_string(*v) + " is outside the allowed range " + range);
     p.posture = static_cast<int>(*v);
   };
   k.write = [](const Params& p) { return nlohmann::json(p.posture); };

@@ -1,12 +1,12 @@
 #include "bubbledem/physics/plate_laws.hpp"
 
 #include <cmath>
+#include <numbers>
 
 #include "bubbledem/physics/forces.hpp"
 
 namespace bubbledem::plate {
 namespace {
-using forces::kPi;
 using forces::kVacuumPermittivity_F_m;
 
 // csch x, coth x and csch^2 x from e^{-x}, accurate for small x (expm1) and overflow-free.
@@ -21,11 +21,11 @@ Hyperbolic hyperbolic(double x) {
 }
 }  // namespace
 
-double van_der_waals_energy_J_m2(double A, double h) { return -A / (12 * kPi * h * h); }
-double van_der_waals_pressure_Pa(double A, double h) { return -A / (6 * kPi * h * h * h); }
+double van_der_waals_energy_J_m2(double A, double h) { return -A / (12 * std::numbers::pi * h * h); }
+double van_der_waals_pressure_Pa(double A, double h) { return -A / (6 * std::numbers::pi * h * h * h); }
 
-double hydrophobic_energy_J_m2(double K, double h) { return -K / (12 * kPi * h * h); }
-double hydrophobic_pressure_Pa(double K, double h) { return -K / (6 * kPi * h * h * h); }
+double hydrophobic_energy_J_m2(double K, double h) { return -K / (12 * std::numbers::pi * h * h); }
+double hydrophobic_pressure_Pa(double K, double h) { return -K / (6 * std::numbers::pi * h * h * h); }
 
 double double_layer_energy_J_m2(double eps_r, double kappa, double psi_p, double psi_b,
                                 double h) {

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include "bubbledem/physics/forces.hpp"
 #include "bubbledem/physics/gauss_legendre.hpp"
@@ -43,7 +44,7 @@ void bin_part(const FilmPart& part, const SqueezeFilmInput& in, double base, dou
 double sphere_squeeze_radius_m(double R, double R_b, double h0) {
   using G = Gauss<8>;
   const double D = R_b + R + h0, r0 = D - R, r_top = std::sqrt(D * D - R * R);
-  const double pi = forces::kPi;
+  const double pi = std::numbers::pi;
   auto area = [&](double r) { return (pi / D) * ((D * D - R * R) * (r - r0) - (r * r * r - r0 * r0 * r0) / 3); };
   auto rate = [&](double r) { return (pi / D) * (D * D - R * R - r * r); };  // dA/dr
   // Panels in ln h from h0 to the silhouette's gap, a factor 4 each, 8 points each.
@@ -97,7 +98,7 @@ SqueezeFilm squeeze_film(const std::vector<FilmPart>& parts, const SqueezeFilmIn
     p_above += q;
   }
   if (force <= 0) return out;
-  double R2 = h0 * force / (2 * forces::kPi * forces::kPi);
+  double R2 = h0 * force / (2 * std::numbers::pi * std::numbers::pi);
   out.shape_factor = shared > 0 ? shared_s / shared : 1;
   out.axisymmetric_radius_m = std::sqrt(R2);
   out.radius_m = std::sqrt(out.shape_factor * R2);

@@ -1,5 +1,5 @@
 // A 5x7 font drawn for this project: each glyph is seven rows of five characters, '#' set.
-#include "bubbledem/render/bitmap_font.hpp"
+#include "render/bitmap_font.hpp"
 
 #include <array>
 #include <map>

@@ -1,12 +1,12 @@
-#include "bubbledem/render/camera.hpp"
+#include "render/camera.hpp"
 
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 namespace bubbledem::render {
 namespace {
-constexpr double kPi = 3.14159265358979323846;
 }
 
 Eigen::Matrix4d Camera::view_matrix() const {
@@ -24,7 +24,7 @@ Eigen::Matrix4d Camera::view_matrix() const {
 }
 
 Eigen::Matrix4d Camera::projection_matrix() const {
-  const double fy = 1 / std::tan(fov_deg * kPi / 360);
+  const double fy = 1 / std::tan(fov_deg * std::numbers::pi / 360);
   const double aspect = double(width) / height;
   Eigen::Matrix4d m = Eigen::Matrix4d::Zero();
   m(0, 0) = fy / aspect;
@@ -45,7 +45,7 @@ Eigen::Vector3d Camera::project(const Eigen::Vector3d& world) const {
 Camera orbit_camera(const Eigen::Vector3d& target, double distance_m, double azimuth_deg,
                     double elevation_deg, double fov_deg, int width, int height,
                     double scene_radius_m) {
-  const double az = azimuth_deg * kPi / 180, el = elevation_deg * kPi / 180;
+  const double az = azimuth_deg * std::numbers::pi / 180, el = elevation_deg * std::numbers::pi / 180;
   Camera c;
   c.target = target;
   c.eye = target + distance_m * Eigen::Vector3d(std::sin(az) * std::cos(el),

@@ -8,13 +8,12 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <numbers>
 
-#include "bubbledem/render/bitmap_font.hpp"
+#include "render/bitmap_font.hpp"
 
 namespace bubbledem::render {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 constexpr int kPanel = 640, kMargin = 70, kWidth = kMargin + kPanel + 380, kHeight = kPanel + 2 * kMargin + 20;
 const Rgb kGrey{205, 205, 205}, kBlack{0, 0, 0}, kRed{220, 30, 30}, kOutside{255, 255, 255};
 
@@ -80,7 +79,7 @@ void draw_map(Image& img, const CaptureMap& m, const Frame& f, const AngleRange&
       double x = f.x_of(px), y = f.y_of(py), r = std::hypot(x, y);
       if (r > m.extent_m) continue;
       double beta = std::atan2(y, x);
-      int i = static_cast<int>(std::lround(beta / (2 * kPi) * n));
+      int i = static_cast<int>(std::lround(beta / (2 * std::numbers::pi) * n));
       const MapRay& ray = m.rays[((i % n) + n) % n];
       if (!captured_at(ray, r)) {
         img.set(px, py, kGrey);
@@ -94,9 +93,9 @@ void draw_map(Image& img, const CaptureMap& m, const Frame& f, const AngleRange&
 // A circle of radius r_m, 2 px thick; dashed when `dash` > 0 (dash length in radians).
 void circle(Image& img, const Frame& f, double r_m, Rgb c, double dash = 0) {
   double rp = r_m * f.px_per_m();
-  int steps = std::max(64, static_cast<int>(2 * kPi * rp * 2));
+  int steps = std::max(64, static_cast<int>(2 * std::numbers::pi * rp * 2));
   for (int k = 0; k < steps; ++k) {
-    double t = 2 * kPi * k / steps;
+    double t = 2 * std::numbers::pi * k / steps;
     if (dash > 0 && static_cast<int>(t / dash) % 2 == 1) continue;
     int px = static_cast<int>(std::lround(f.cx + rp * std::cos(t))), py = static_cast<int>(std::lround(f.cy - rp * std::sin(t)));
     for (int d = 0; d < 4; ++d) img.set(px + d % 2, py + d / 2, c);

@@ -1,9 +1,9 @@
-#include "bubbledem/render/compose.hpp"
+#include "render/compose.hpp"
 
 #include <algorithm>
 #include <stdexcept>
 
-#include "bubbledem/render/bitmap_font.hpp"
+#include "render/bitmap_font.hpp"
 
 namespace bubbledem::render {
 namespace {

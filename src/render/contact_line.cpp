@@ -1,13 +1,12 @@
 // Marching triangles on the level set f(p) = |p| - radius over each (subdivided) hull facet.
-#include "bubbledem/render/contact_line.hpp"
+#include "render/contact_line.hpp"
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 namespace bubbledem::render {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 struct Corner {
   Eigen::Vector3d p;
@@ -87,7 +86,7 @@ std::vector<Segment> sphere_contact_line(const Eigen::Vector3d& centre, double r
   const double rho = std::sqrt(std::max(0.0, radius * radius - a * a));
   const Eigen::Vector3d e1 = n.unitOrthogonal(), e2 = n.cross(e1);
   auto point = [&](int k) {
-    const double phi = 2 * kPi * k / segments;
+    const double phi = 2 * std::numbers::pi * k / segments;
     return Eigen::Vector3d(a * n + rho * (std::cos(phi) * e1 + std::sin(phi) * e2));
   };
   std::vector<Segment> out;

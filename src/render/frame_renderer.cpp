@@ -1,19 +1,18 @@
-#include "bubbledem/render/frame_renderer.hpp"
+#include "render/frame_renderer.hpp"
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
-#include "bubbledem/render/contact_line.hpp"
-#include "bubbledem/render/scene.hpp"
+#include "render/contact_line.hpp"
+#include "render/scene.hpp"
 
 namespace bubbledem::render {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 const Rgb kParticleColor{196, 150, 96};
 const Rgb kBubbleColor{150, 190, 228};
 
-double half_tan(double fov_deg) { return std::tan(fov_deg * kPi / 360); }
+double half_tan(double fov_deg) { return std::tan(fov_deg * std::numbers::pi / 360); }
 
 // The fixed camera's default: the bubble and the whole path, seen in the x-z plane.
 std::pair<Eigen::Vector3d, double> frame_whole_run(const RunData& run, const ViewOptions& v,

@@ -1,14 +1,13 @@
-#include "bubbledem/render/mesh.hpp"
+#include "render/mesh.hpp"
 
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <numbers>
 
 namespace bubbledem::render {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 Rgb shade(Rgb c, double f) {
   auto s = [f](std::uint8_t v) { return std::uint8_t(std::clamp(v * f, 0.0, 255.0)); };
@@ -34,7 +33,7 @@ void add_feature_edges(RenderMesh& m, const Shape& s, const std::vector<Eigen::V
       int a = s.triangles[f][k], b = s.triangles[f][(k + 1) % 3];
       faces_of_edge[{std::min(a, b), std::max(a, b)}].push_back(f);
     }
-  const double coplanar = std::cos(1.0 * kPi / 180);
+  const double coplanar = std::cos(1.0 * std::numbers::pi / 180);
   for (const auto& [edge, faces] : faces_of_edge) {
     const bool feature = faces.size() != 2 || normals[faces[0]].dot(normals[faces[1]]) < coplanar;
     if (feature) m.edges.push_back({s.vertices_m[edge.first], s.vertices_m[edge.second]});
@@ -66,8 +65,8 @@ RenderMesh sphere_particle_mesh(double radius, Rgb color) {
                         ez = Eigen::Vector3d::UnitZ();
   for (int i = 0; i < rings; ++i)
     for (int j = 0; j < segments; ++j) {
-      const double t0 = kPi * i / rings, t1 = kPi * (i + 1) / rings;
-      const double p0 = 2 * kPi * j / segments, p1 = 2 * kPi * (j + 1) / segments;
+      const double t0 = std::numbers::pi * i / rings, t1 = std::numbers::pi * (i + 1) / rings;
+      const double p0 = 2 * std::numbers::pi * j / segments, p1 = 2 * std::numbers::pi * (j + 1) / segments;
       const Eigen::Vector3d a = spherical(t0, p0, ex, ey, ez), b = spherical(t1, p0, ex, ey, ez),
                             c = spherical(t1, p1, ex, ey, ez), d = spherical(t0, p1, ex, ey, ez);
       const Eigen::Vector3d mid = (a + b + c + d).normalized();
@@ -89,9 +88,9 @@ RenderMesh sphere_particle_mesh(double radius, Rgb color) {
 std::vector<double> graded_rings(double finest) {
   std::vector<double> theta{0};
   double step = std::max(finest, 1e-5);
-  const double coarsest = kPi / 64;
-  while (theta.back() < kPi) {
-    theta.push_back(std::min(kPi, theta.back() + step));
+  const double coarsest = std::numbers::pi / 64;
+  while (theta.back() < std::numbers::pi) {
+    theta.push_back(std::min(std::numbers::pi, theta.back() + step));
     step = std::min(step * 1.08, coarsest);
   }
   return theta;
@@ -112,7 +111,7 @@ RenderMesh bubble_mesh(double radius, const Eigen::Vector3d& pole_in, double fin
   RenderMesh m;
   for (double t : theta)
     for (int j = 0; j < segments; ++j) {
-      const Eigen::Vector3d n = spherical(t, 2 * kPi * j / segments, e1, e2, pole);
+      const Eigen::Vector3d n = spherical(t, 2 * std::numbers::pi * j / segments, e1, e2, pole);
       m.positions.push_back(radius * n);
       m.normals.push_back(n);
       m.colors.push_back(color);

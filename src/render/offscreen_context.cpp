@@ -1,4 +1,4 @@
-#include "bubbledem/render/offscreen_context.hpp"
+#include "render/offscreen_context.hpp"
 
 #include <GL/osmesa.h>
 

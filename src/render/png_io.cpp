@@ -4,7 +4,7 @@
 #include <cstdio>
 
 #include "bubbledem/error.hpp"
-#include "bubbledem/io/files.hpp"
+#include "bubbledem/base/files.hpp"
 #include "bubbledem/render/image.hpp"
 
 namespace bubbledem::render {

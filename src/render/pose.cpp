@@ -1,4 +1,4 @@
-#include "bubbledem/render/pose.hpp"
+#include "render/pose.hpp"
 
 #include <algorithm>
 

@@ -3,13 +3,14 @@
 #include <cmath>
 #include <cstdio>
 #include <nlohmann/json.hpp>
+#include <numbers>
 
 #include "bubbledem/error.hpp"
-#include "bubbledem/io/files.hpp"
-#include "bubbledem/render/compose.hpp"
-#include "bubbledem/render/frame_renderer.hpp"
-#include "bubbledem/render/staging_dir.hpp"
-#include "bubbledem/render/video.hpp"
+#include "bubbledem/base/files.hpp"
+#include "render/compose.hpp"
+#include "render/frame_renderer.hpp"
+#include "render/staging_dir.hpp"
+#include "render/video.hpp"
 
 namespace bubbledem::render {
 namespace {
@@ -74,7 +75,7 @@ Panel figure8_panel(FrameRenderer& r, const RunData& run, double t, int i, doubl
 }
 
 double rotation_since(const RunData& run, double t0, double t) {
-  return pose_at(run, t0).q.angularDistance(pose_at(run, t).q) * 180 / 3.14159265358979323846;
+  return pose_at(run, t0).q.angularDistance(pose_at(run, t).q) * 180 / std::numbers::pi;
 }
 
 nlohmann::json figure8_json(const RenderJob& job, const RunData& run,

@@ -8,14 +8,14 @@
 #include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <numbers>
 
+#include "bubbledem/config.hpp"
 #include "bubbledem/error.hpp"
 #include "bubbledem/params.hpp"
 
 namespace bubbledem::render {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 std::vector<std::string> split(const std::string& line) {
   std::vector<std::string> out;
@@ -116,37 +116,29 @@ nlohmann::json read_json(const std::string& file) {
   }
 }
 
-double positive_number(const nlohmann::json& params, const std::string& file,
-                       const std::string& key) {
-  if (!params.contains(key) || !params[key].is_number())
-    throw InputError(file + ": parameters.\"" + key + "\" is missing or not a number");
-  const double v = params[key].get<double>();
-  if (!(v > 0) || !std::isfinite(v))
-    throw InputError(file + ": parameters.\"" + key + "\" must be a positive number");
-  return v;
-}
-
 std::optional<double> event_time(const nlohmann::json& j, const char* key) {
   if (!j.contains(key) || !j[key].is_number()) return std::nullopt;
   return j[key].get<double>();
 }
 
+// The run's parameters from its experiment.toml, read as any experiment file is (every key
+// checked); the pictures need the shape, the sizes, the contact angle and h_crit.
+void read_parameters(const std::string& file, RunData& run) {
+  Params p;
+  apply_experiment_file(p, file);
+  run.params = p;
+  run.shape_name = p.shape;
+  run.diameter_m = p.particle_diameter_m;
+  run.bubble_radius_m = p.bubble_radius_m;
+  run.contact_angle_deg = p.contact_angle_rad * 180 / std::numbers::pi;
+  run.critical_thickness_m = p.critical_thickness_m ? *p.critical_thickness_m
+                                                    : schulze_critical_thickness_m(p.contact_angle_rad);
+}
+
+// The event times from summary.json (results, not parameters).
 void read_summary(const std::string& file, RunData& run) {
   const nlohmann::json j = read_json(file);
-  if (!j.is_object() || !j.contains("parameters") || !j["parameters"].is_object())
-    throw InputError(file + ": no \"parameters\" object (written by bubbledem simulate?)");
-  const auto& p = j["parameters"];
-  if (!p.contains("shape.name") || !p["shape.name"].is_string())
-    throw InputError(file + ": parameters.\"shape.name\" is missing");
-  run.shape_name = p["shape.name"].get<std::string>();
-  run.diameter_m = positive_number(p, file, "particle.diameter_um") * 1e-6;
-  run.bubble_radius_m = positive_number(p, file, "bubble.radius_um") * 1e-6;
-  run.contact_angle_deg = positive_number(p, file, "chemistry.contact_angle_deg");
-  const auto& h = p.value("film.critical_thickness_nm", nlohmann::json("schulze"));
-  if (h.is_string() && h.get<std::string>() == "schulze")
-    run.critical_thickness_m = schulze_critical_thickness_m(run.contact_angle_deg * kPi / 180);
-  else
-    run.critical_thickness_m = positive_number(p, file, "film.critical_thickness_nm") * 1e-9;
+  if (!j.is_object()) throw InputError(file + ": not a JSON object (written by bubbledem simulate?)");
   run.t_B_s = event_time(j, "t_B_s");
   run.t_C_s = event_time(j, "t_C_s");
   run.t_D_s = event_time(j, "t_D_s");
@@ -169,6 +161,7 @@ RunData load_run(const std::string& dir) {
   RunData run;
   run.dir = dir;
   read_summary(dir + "/summary.json", run);
+  read_parameters(dir + "/experiment.toml", run);
   run.samples = read_trajectory(dir + "/trajectory.csv");
   return run;
 }

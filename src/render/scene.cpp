@@ -1,12 +1,12 @@
 // Fixed-function OpenGL 1.x (what every OSMesa build supports): vertex arrays, two
 // directional lights, flat particle facets over smooth bubble shading, lines on top.
-#include "bubbledem/render/scene.hpp"
+#include "render/scene.hpp"
 
 #include <GL/osmesa.h>
 
 #include <algorithm>
 
-#include "bubbledem/render/offscreen_context.hpp"
+#include "render/offscreen_context.hpp"
 
 namespace bubbledem::render {
 namespace {

@@ -1,4 +1,4 @@
-#include "bubbledem/render/staging_dir.hpp"
+#include "render/staging_dir.hpp"
 
 #include <unistd.h>
 

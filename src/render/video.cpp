@@ -1,4 +1,4 @@
-#include "bubbledem/render/video.hpp"
+#include "render/video.hpp"
 
 #include <sys/wait.h>
 #include <unistd.h>

@@ -6,18 +6,18 @@
 #include <algorithm>
 #include <cmath>
 #include <vector>
+#include <numbers>
 
-#include "bubbledem/experiment/critical.hpp"
+#include "bubbledem/run/critical.hpp"
 
 using namespace bubbledem;
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 Params at_angle(double theta_deg, double tolerance_um, double scan_step_um) {
   Params p;
-  p.contact_angle_rad = theta_deg * kPi / 180;
+  p.contact_angle_rad = theta_deg * std::numbers::pi / 180;
   p.critical_tolerance_m = tolerance_um * 1e-6;
   p.critical_scan_step_m = scan_step_um * 1e-6;
   resolve_chemistry(p);

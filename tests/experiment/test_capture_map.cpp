@@ -3,9 +3,10 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <numbers>
 
-#include "bubbledem/experiment/capture_map.hpp"
-#include "bubbledem/experiment/critical.hpp"
+#include "bubbledem/run/capture_map.hpp"
+#include "bubbledem/run/critical.hpp"
 
 using namespace bubbledem;
 
@@ -13,7 +14,7 @@ namespace {
 
 Params coarse(double tolerance_um, double scan_step_um) {
   Params p;
-  p.contact_angle_rad = 55.4 * 3.14159265358979323846 / 180;
+  p.contact_angle_rad = 55.4 * std::numbers::pi / 180;
   p.critical_tolerance_m = tolerance_um * 1e-6;
   p.critical_scan_step_m = scan_step_um * 1e-6;
   resolve_chemistry(p);

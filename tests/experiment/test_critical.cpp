@@ -1,9 +1,10 @@
-// The critical-offset search (MODEL.md section 6) on the sphere, with a coarse grid to keep
+// The critical-offset search (docs/model.md section 6) on the sphere, with a coarse grid to keep
 // the test fast: it converges, its ends differ in outcome, P_c = (R_c/R_b)^2.
 #include <catch2/catch.hpp>
+#include <numbers>
 
 #include "bubbledem/error.hpp"
-#include "bubbledem/experiment/critical.hpp"
+#include "bubbledem/run/critical.hpp"
 
 using namespace bubbledem;
 
@@ -11,7 +12,7 @@ namespace {
 
 Params sphere_params(double tolerance_um) {
   Params p;
-  p.contact_angle_rad = 55.4 * 3.14159265358979323846 / 180;
+  p.contact_angle_rad = 55.4 * std::numbers::pi / 180;
   p.critical_tolerance_m = tolerance_um * 1e-6;
   resolve_chemistry(p);
   return p;
@@ -82,7 +83,7 @@ TEST_CASE("a particle that passes the bubble even head-on is never captured: R_c
   CHECK(!c.induction_time_s);
 }
 
-TEST_CASE("Verrelli's correlation follows MODEL.md section 6", "[critical]") {
+TEST_CASE("Verrelli's correlation follows docs/model.md section 6", "[critical]") {
   // Sphere (f = 0): (73.8/12.52)^2 + (40/3.11)^2 ms.
   double a = 73.8 / 12.52, b = 40 / 3.11;
   CHECK(verrelli_induction_time_s(12.52e-3, 40, false) == Approx((a * a + b * b) * 1e-3));

@@ -14,10 +14,11 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 
 #include "bubbledem/physics/sei.hpp"
 
-#include "bubbledem/experiment/critical.hpp"
+#include "bubbledem/run/critical.hpp"
 #include "bubbledem/geometry/convex_hull.hpp"
 #include "bubbledem/geometry/mass_properties.hpp"
 #include "bubbledem/geometry/principal_hull.hpp"
@@ -26,8 +27,7 @@
 using namespace bubbledem;
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kDeg = kPi / 180;
+constexpr double kDeg = std::numbers::pi / 180;
 
 std::vector<Eigen::Vector3d> band_and_rest(double R, double spacing) {
   std::vector<Eigen::Vector3d> points;
@@ -42,7 +42,7 @@ std::vector<Eigen::Vector3d> band_and_rest(double R, double spacing) {
       points.push_back(on_band(lambda, beta));
   const int n = 3000;  // a Fibonacci sphere outside the band (and its margin)
   for (int i = 0; i < n; ++i) {
-    double z = 1 - 2 * (i + 0.5) / n, r = std::sqrt(1 - z * z), a = i * kPi * (3 - std::sqrt(5.0));
+    double z = 1 - 2 * (i + 0.5) / n, r = std::sqrt(1 - z * z), a = i * std::numbers::pi * (3 - std::sqrt(5.0));
     Eigen::Vector3d u(r * std::cos(a), r * std::sin(a), z);
     double lambda = std::atan2(-u.x(), -u.z()), beta = std::asin(u.y());
     bool inside = std::abs(beta) < half_width + 2 * step && lambda > -10 * kDeg - 2 * step &&

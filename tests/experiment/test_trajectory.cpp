@@ -1,17 +1,17 @@
-// Whole trajectories against closed forms and the stage definitions (MODEL.md sections 3-5).
+// Whole trajectories against closed forms and the stage definitions (docs/model.md sections 3-5).
 #include <catch2/catch.hpp>
 #include <Eigen/Geometry>
 #include <cmath>
+#include <numbers>
 
 #include "bubbledem/config.hpp"
-#include "bubbledem/experiment/trajectory.hpp"
+#include "bubbledem/run/trajectory.hpp"
 #include "bubbledem/physics/gap.hpp"
 
 using namespace bubbledem;
 using Catch::Detail::Approx;
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
 
 Params params_with(std::initializer_list<const char*> settings) {
   Params p;
@@ -54,10 +54,10 @@ TEST_CASE("head-on drainage follows the overdamped Taylor closed form over three
                           "output.sample_interval_s=1e-6"});
   TrajectoryResult r = run_trajectory(p, make_sphere(100e-6));
   const double R = 50e-6, R_b = 500e-6, Rs = R * R_b / (R + R_b), mu = 1e-3, h_L = 100e-6;
-  const double W = 4.0 / 3.0 * kPi * R * R * R * (3300 - 1000) * 9.8;
+  const double W = 4.0 / 3.0 * std::numbers::pi * R * R * R * (3300 - 1000) * 9.8;
   auto closed_form = [&](double h0, double h) {
-    return (6 * kPi * mu * R * (h0 - h) +
-            6 * kPi * mu * Rs * Rs * (std::log(h0 / h) - (h0 - h) / h_L)) / W;
+    return (6 * std::numbers::pi * mu * R * (h0 - h) +
+            6 * std::numbers::pi * mu * Rs * Rs * (std::log(h0 / h) - (h0 - h) / h_L)) / W;
   };
   const double h0 = 1e-6;
   double t0 = time_at_gap(r, h0);
@@ -139,7 +139,7 @@ TEST_CASE("a polyhedron attaching on an edge or vertex rotates after D and comes
   // The particle turns by a finite angle between rupture and the stable TPCL.
   REQUIRE(r.events.E);
   double turned = 2 * std::acos(std::min(1.0, std::abs(D.q.dot(r.events.E->q))));
-  CHECK(turned > 5 * kPi / 180);
+  CHECK(turned > 5 * std::numbers::pi / 180);
   CHECK(r.captured);
   CHECK(r.end_reason == "rest");
   CHECK(r.samples.back().omega.norm() * shape.circumscribed_radius_m < 1e-6);

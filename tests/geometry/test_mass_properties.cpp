@@ -5,7 +5,7 @@
 #include <numbers>
 
 #include "bubbledem/geometry/mass_properties.hpp"
-#include "bubbledem/geometry/principal_frame.hpp"
+#include "geometry/principal_frame.hpp"
 #include "bubbledem/geometry/principal_hull.hpp"
 #include "geometry/solids.hpp"
 

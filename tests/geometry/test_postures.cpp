@@ -1,5 +1,6 @@
-// The default posture set, MODEL.md section 6.
+// The default posture set, docs/model.md section 6.
 #include <catch2/catch.hpp>
+#include <numbers>
 
 #include "bubbledem/geometry/postures.hpp"
 
@@ -30,7 +31,7 @@ TEST_CASE("the 90-degree twist turns the posture about world z", "[geometry][pos
   for (size_t i = 0; i < qs.size(); i += 2) {
     const Eigen::Quaterniond rel = qs[i + 1] * qs[i].conjugate();
     const Eigen::AngleAxisd aa(rel);
-    CHECK(std::abs(aa.angle() - M_PI / 2) < 1e-12);
+    CHECK(std::abs(aa.angle() - std::numbers::pi / 2) < 1e-12);
     CHECK((aa.axis() - Vector3d::UnitZ()).norm() < 1e-12);
   }
 }

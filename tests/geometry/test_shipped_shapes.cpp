@@ -1,4 +1,4 @@
-// The six shipped irregular particles (MODEL.md section 7) and shape resolution.
+// The six shipped irregular particles (docs/model.md section 7) and shape resolution.
 #include <catch2/catch.hpp>
 #include <numbers>
 

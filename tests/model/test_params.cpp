@@ -1,6 +1,7 @@
-// Derived quantities and the Table 2 chemistry (MODEL.md sections 1, 3, 4).
+// Derived quantities and the Table 2 chemistry (docs/model.md sections 1, 3, 4).
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <numbers>
 
 #include "bubbledem/error.hpp"
 #include "bubbledem/params.hpp"
@@ -9,7 +10,7 @@ using namespace bubbledem;
 using Catch::Detail::Approx;
 
 TEST_CASE("Schulze's h_crit gives 53.8, 61.5 and 69.5 nm", "[params]") {
-  const double deg = 3.14159265358979323846 / 180;
+  const double deg = std::numbers::pi / 180;
   CHECK(schulze_critical_thickness_m(35.6 * deg) * 1e9 == Approx(53.8038).epsilon(1e-5));
   CHECK(schulze_critical_thickness_m(55.4 * deg) * 1e9 == Approx(61.5260).epsilon(1e-5));
   CHECK(schulze_critical_thickness_m(85.7 * deg) * 1e9 == Approx(69.4929).epsilon(1e-5));
@@ -31,7 +32,7 @@ TEST_CASE("derived: R*, mass, h_L and the dashpot eta = -2 ln(e) sqrt(mk)/sqrt(p
 
 TEST_CASE("chemistry outside Table 2 must be given", "[params]") {
   Params p;
-  p.contact_angle_rad = 70 * 3.14159265358979323846 / 180;
+  p.contact_angle_rad = 70 * std::numbers::pi / 180;
   CHECK_THROWS_AS(resolve_chemistry(p), InputError);
   p.particle_potential_V = -0.03;
   p.hamaker_J = 1e-21;

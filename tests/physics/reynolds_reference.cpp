@@ -9,12 +9,12 @@
 #include <stdexcept>
 #include <utility>
 #include <vector>
+#include <numbers>
 
 namespace bubbledem::reynolds_ref {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 // ---- Gauss-Legendre ----------------------------------------------------------------------
 
@@ -29,7 +29,7 @@ GaussRule make_gauss_rule() {
   GaussRule g;
   const int n = kGaussPoints;
   for (int i = 0; i < n; ++i) {
-    double x = std::cos(kPi * (i + 0.75) / (n + 0.5)), dp = 1;
+    double x = std::cos(std::numbers::pi * (i + 0.75) / (n + 0.5)), dp = 1;
     for (int it = 0; it < 100; ++it) {
       double p0 = 1, p1 = x;  // Bonnet: (k + 1) P_{k+1} = (2k + 1) x P_k - k P_{k-1}
       for (int k = 1; k < n; ++k) {
@@ -89,8 +89,8 @@ double square_plate_constant() {
   // C = 1/12 - (16 / pi^5) sum_{m odd} tanh(m pi / 2) / m^5; terms ~ m^-5, so m < 2001
   // leaves a tail below 1e-14.
   double s = 0;
-  for (int m = 1999; m >= 1; m -= 2) s += std::tanh(m * kPi / 2) / std::pow(m, 5);
-  return 1.0 / 12 - 16 / std::pow(kPi, 5) * s;
+  for (int m = 1999; m >= 1; m -= 2) s += std::tanh(m * std::numbers::pi / 2) / std::pow(m, 5);
+  return 1.0 / 12 - 16 / std::pow(std::numbers::pi, 5) * s;
 }
 
 double stefan_square_plate_force(double side_m, double h_m, double mu, double v) {
@@ -98,25 +98,25 @@ double stefan_square_plate_force(double side_m, double h_m, double mu, double v)
 }
 
 double stefan_disc_force(double radius_m, double h_m, double mu, double v) {
-  return 3 * kPi * mu * v * std::pow(radius_m, 4) / (2 * std::pow(h_m, 3));
+  return 3 * std::numbers::pi * mu * v * std::pow(radius_m, 4) / (2 * std::pow(h_m, 3));
 }
 
 double paraboloid_disc_force(double h0, double R, double rho_max, double mu, double v) {
   // integral_0^rho_max rho^3 / h^3 drho with u = rho^2 / (2R): 2 R^2 integral u / (h0 + u)^3 du
   //   = (R^2 / h0) (1 - h0 / H)^2.
   const double H = h0 + rho_max * rho_max / (2 * R), t = 1 - h0 / H;
-  return 6 * kPi * mu * v * R * R / h0 * t * t;
+  return 6 * std::numbers::pi * mu * v * R * R / h0 * t * t;
 }
 
 double squeeze_force_elliptic_paraboloid(double h0, double Rx, double Ry, double mu, double v) {
   // F = A integral dx dy / h^2 with A = 6 mu v / (1/Rx + 1/Ry); x = sqrt(2 Rx) s,
   // y = sqrt(2 Ry) t turn it into 2 sqrt(Rx Ry) integral dA / (h0 + s^2 + t^2)^2 = 2 pi sqrt(Rx Ry) / h0.
-  return 12 * kPi * mu * v * std::pow(Rx * Ry, 1.5) / ((Rx + Ry) * h0);
+  return 12 * std::numbers::pi * mu * v * std::pow(Rx * Ry, 1.5) / ((Rx + Ry) * h0);
 }
 
 double cylinder_on_plane_force_per_length(double h0, double r, double mu, double v) {
   // d/dx (h^3 dp/dx) = -12 mu v, p = 6 mu v r / h^2; integral dx / h^2 = pi sqrt(2 r h0) / (2 h0^2).
-  return 3 * std::sqrt(2.0) * kPi * mu * v * std::pow(r, 1.5) / std::pow(h0, 1.5);
+  return 3 * std::sqrt(2.0) * std::numbers::pi * mu * v * std::pow(r, 1.5) / std::pow(h0, 1.5);
 }
 
 double cylinder_on_plane_force_per_length_truncated(double h0, double r, double half_x_m,
@@ -148,7 +148,7 @@ double squeeze_force_axisymmetric(std::function<double(double)> gap_of_rho, doub
     b = a;
   }
   sum += gauss(g, f, 0.0, b);
-  return 6 * kPi * mu * v * sum;
+  return 6 * std::numbers::pi * mu * v * sum;
 }
 
 // ---- Finite-volume solver on a rectangle -------------------------------------------------

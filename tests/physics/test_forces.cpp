@@ -1,8 +1,9 @@
-// Each force law against values computed by hand (MODEL.md section 3). The expected numbers
+// Each force law against values computed by hand (docs/model.md section 3). The expected numbers
 // were evaluated independently (Python, double precision) for the paper's system:
 // R = 50 um, R_b = 500 um, R* = 45.4545 um, theta = 55.4 deg chemistry of Table 2.
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <numbers>
 
 #include "bubbledem/physics/forces.hpp"
 
@@ -13,7 +14,7 @@ namespace {
 constexpr double R = 50e-6, R_b = 500e-6, R_star = R * R_b / (R + R_b);
 constexpr double A = 8.75e-21, K = 2.62e-19, psi_p = -25.2e-3, psi_b = -45e-3;
 constexpr double kappa = 1 / 96e-9, eps_r = 78.5, mu = 1e-3, sigma = 0.072;
-constexpr double deg = kPi / 180;
+constexpr double deg = std::numbers::pi / 180;
 }  // namespace
 
 TEST_CASE("gravity and buoyancy: (4/3) pi R^3 rho g and the cap-corrected displaced volume",
@@ -23,7 +24,7 @@ TEST_CASE("gravity and buoyancy: (4/3) pi R^3 rho g and the cap-corrected displa
   CHECK(buoyancy_z_N(R, 1000, 9.8, 0.3) == Approx(5.1237052923792376e-09).epsilon(1e-12));
   CHECK(buoyancy_z_N(R, 1000, 9.8, 0.9) == Approx(4.649750407034696e-09).epsilon(1e-12));
   // A particle fully inside the bubble (alpha = pi) displaces no water.
-  CHECK(std::abs(buoyancy_z_N(R, 1000, 9.8, kPi)) < 1e-22);
+  CHECK(std::abs(buoyancy_z_N(R, 1000, 9.8, std::numbers::pi)) < 1e-22);
 }
 
 TEST_CASE("Stokes drag coefficients 6 pi mu R and 8 pi mu R^3", "[forces]") {
@@ -99,7 +100,7 @@ TEST_CASE("capillary -2 pi R sigma sin a sin(theta - a) and pressure force", "[f
 
 TEST_CASE("capillary stiffness is -dF/dh, 2 pi sigma at alpha = theta", "[forces]") {
   double theta = 55.4 * deg;
-  CHECK(capillary_stiffness_N_m(sigma, theta, theta) == Approx(2 * kPi * sigma).epsilon(1e-12));
+  CHECK(capillary_stiffness_N_m(sigma, theta, theta) == Approx(2 * std::numbers::pi * sigma).epsilon(1e-12));
   // Against a central difference in h (delta' = h_crit - h, cos a = 1 - delta'/R).
   for (double dp : {5e-6, 15e-6, 25e-6}) {
     double e = 1e-10;
@@ -113,7 +114,7 @@ TEST_CASE("capillary stiffness is -dF/dh, 2 pi sigma at alpha = theta", "[forces
 TEST_CASE("central angle from penetration: cos a = 1 - delta'/R", "[forces]") {
   CHECK(central_angle_rad(0, R) == 0);
   CHECK(central_angle_rad(-1e-9, R) == 0);
-  CHECK(central_angle_rad(R, R) == Approx(kPi / 2));
+  CHECK(central_angle_rad(R, R) == Approx(std::numbers::pi / 2));
   CHECK(central_angle_rad(R * (1 - std::cos(0.7)), R) == Approx(0.7).epsilon(1e-12));
-  CHECK(central_angle_rad(3 * R, R) == Approx(kPi));
+  CHECK(central_angle_rad(3 * R, R) == Approx(std::numbers::pi));
 }

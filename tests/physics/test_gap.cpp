@@ -1,4 +1,4 @@
-// Bullet's GJK gap against exact geometry, 0.5 nm to 1 mm (MODEL.md section 2), and the
+// Bullet's GJK gap against exact geometry, 0.5 nm to 1 mm (docs/model.md section 2), and the
 // certified gap (GJK checked, exact where it stopped early) against brute force.
 #include <catch2/catch.hpp>
 #include <Eigen/Geometry>
@@ -6,6 +6,7 @@
 #include <cmath>
 #include <random>
 #include <vector>
+#include <numbers>
 
 #include "bubbledem/geometry/closest_point.hpp"
 #include "bubbledem/physics/gap.hpp"
@@ -27,7 +28,7 @@ Shape box_shape(const Eigen::Vector3d& half) {
   for (int i = 0; i < 8; ++i)
     s.vertices_m.emplace_back((i & 1 ? 1 : -1) * half.x(), (i & 2 ? 1 : -1) * half.y(),
                               (i & 4 ? 1 : -1) * half.z());
-  s.equivalent_radius_m = std::cbrt(6 * half.prod() / 3.14159265358979323846);
+  s.equivalent_radius_m = std::cbrt(6 * half.prod() / std::numbers::pi);
   return s;
 }
 

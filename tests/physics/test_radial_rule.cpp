@@ -6,6 +6,7 @@
 #include <Eigen/Geometry>
 #include <cmath>
 #include <functional>
+#include <numbers>
 
 #include "bubbledem/physics/radial_rule.hpp"
 
@@ -13,7 +14,7 @@ using namespace bubbledem;
 using Eigen::Vector3d;
 
 namespace {
-constexpr double kPi = 3.14159265358979323846, R_b = 500e-6;
+constexpr double R_b = 500e-6;
 
 struct Sums {
   double scalar = 0;
@@ -72,11 +73,11 @@ TEST_CASE("flat-face rule: a disc cut from a large face by the range, in closed 
   FlatTriangle t = triangle(h_f, {-60e-6, -50e-6, 0}, {70e-6, -40e-6, 0}, {-5e-6, 80e-6, 0});
   Sums one = rule(t, h_f, h_max, [](double) { return 1.0; });
   // (The panels are in ln h, so even k = 1 is not a polynomial in the rule's variable: 1e-7.)
-  CHECK(one.scalar == Approx(2 * kPi * D * (h_max - h_f)).epsilon(1e-6));
-  CHECK(one.vector.z() == Approx(2 * kPi * D * D * std::log((R_b + h_max) / D)).epsilon(1e-6));
+  CHECK(one.scalar == Approx(2 * std::numbers::pi * D * (h_max - h_f)).epsilon(1e-6));
+  CHECK(one.vector.z() == Approx(2 * std::numbers::pi * D * D * std::log((R_b + h_max) / D)).epsilon(1e-6));
   CHECK(one.vector.head<2>().norm() < 1e-9 * std::abs(one.vector.z()));
   Sums cube = rule(t, h_f, h_max, inverse_cube);
-  CHECK(cube.scalar == Approx(kPi * D * (1 / (h_f * h_f) - 1 / (h_max * h_max))).epsilon(1e-5));
+  CHECK(cube.scalar == Approx(std::numbers::pi * D * (1 / (h_f * h_f) - 1 / (h_max * h_max))).epsilon(1e-5));
 }
 
 TEST_CASE("flat-face rule: a tilted triangle's solid angle (Van Oosterom and Strackee)", "[surface]") {
@@ -127,9 +128,9 @@ TEST_CASE("sphere-patch rule: the cap within range, its solid angle and its 1/h^
   const double r_e = 2e-6, h_v = 10e-9, h_max = 400e-9, D = R_b + h_v + r_e;
   SpherePatch s{Vector3d(0, 0, D), r_e, {}};
   for (int k = 0; k < 6; ++k) {  // a cone of half-angle 70 deg about -z, as six normals
-    double a = k * kPi / 3;
-    s.cone.push_back(Vector3d(std::sin(70 * kPi / 180) * std::cos(a),
-                              std::sin(70 * kPi / 180) * std::sin(a), -std::cos(70 * kPi / 180)));
+    double a = k * std::numbers::pi / 3;
+    s.cone.push_back(Vector3d(std::sin(70 * std::numbers::pi / 180) * std::cos(a),
+                              std::sin(70 * std::numbers::pi / 180) * std::sin(a), -std::cos(70 * std::numbers::pi / 180)));
   }
   std::vector<GapNode> nodes;
   REQUIRE(sphere_patch_nodes(s, Vector3d::Zero(), R_b, h_max, {}, nodes));
@@ -143,11 +144,11 @@ TEST_CASE("sphere-patch rule: the cap within range, its solid angle and its 1/h^
   double r_max = R_b + h_max;
   double cos_psi = (D * D + r_e * r_e - r_max * r_max) / (2 * r_e * D), sin_psi = std::sqrt(1 - cos_psi * cos_psi);
   double alpha = std::atan2(r_e * sin_psi, D - r_e * cos_psi);
-  CHECK(omega == Approx(2 * kPi * (1 - std::cos(alpha))).epsilon(1e-6));
+  CHECK(omega == Approx(2 * std::numbers::pi * (1 - std::cos(alpha))).epsilon(1e-6));
   // Derjaguin for a sphere r_e against the bubble, the 1/h^3 weight's integral:
   // pi R* (h_v^-2 - h_max^-2) with R* = r_e R_b / (r_e + R_b), to O(h/r_e).
   double R_star = r_e * R_b / (r_e + R_b);
-  CHECK(weight3 == Approx(kPi * R_star * (1 / (h_v * h_v) - 1 / (h_max * h_max))).epsilon(0.02));
+  CHECK(weight3 == Approx(std::numbers::pi * R_star * (1 / (h_v * h_v) - 1 / (h_max * h_max))).epsilon(0.02));
   CHECK(force.z() == Approx(weight3).epsilon(1e-3));  // m ~ +z over the small cap
   CHECK(force.head<2>().norm() < 1e-9 * std::abs(force.z()));
 }
@@ -208,7 +209,7 @@ TEST_CASE("cylinder-patch rule: a long edge parallel to the bubble is Derjaguin'
   CylinderPatch c = edge(r_e, h0, 200e-6, 0, 1.2);
   Sums s = cylinder_rule(c, h_max, inverse_cube);
   double Rx = r_e * R_b / (r_e + R_b), Ry = R_b;
-  CHECK(s.scalar == Approx(kPi * std::sqrt(Rx * Ry) * (1 / (h0 * h0) - 1 / (h_max * h_max))).epsilon(0.02));
+  CHECK(s.scalar == Approx(std::numbers::pi * std::sqrt(Rx * Ry) * (1 / (h0 * h0) - 1 / (h_max * h_max))).epsilon(0.02));
   CHECK(s.vector.z() == Approx(s.scalar).epsilon(1e-3));
   CHECK(s.vector.head<2>().norm() < 1e-6 * s.vector.norm());
 }

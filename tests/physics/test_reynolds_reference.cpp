@@ -1,20 +1,21 @@
 // The squeeze-film reference (physics/reynolds_reference.hpp) against its closed forms.
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <numbers>
 
 #include "physics/reynolds_reference.hpp"
 
 using namespace bubbledem::reynolds_ref;
 
 namespace {
-constexpr double kPi = 3.14159265358979323846, mu = 1e-3, v = 1e-6;
+constexpr double mu = 1e-3, v = 1e-6;
 }
 
 TEST_CASE("reynolds_ref: square-plate constant from its double series", "[lubrication]") {
   double s = 0;  // (64/pi^6) sum_{m,n odd} 1/(m^2 n^2 (m^2+n^2)), truncated at 999
   for (int m = 1; m < 1000; m += 2)
     for (int n = 1; n < 1000; n += 2) s += 1.0 / (double(m) * m * n * n * (double(m) * m + double(n) * n));
-  CHECK(64 / std::pow(kPi, 6) * s == Approx(square_plate_constant()).epsilon(1e-9));
+  CHECK(64 / std::pow(std::numbers::pi, 6) * s == Approx(square_plate_constant()).epsilon(1e-9));
   CHECK(square_plate_constant() == Approx(0.0351442).epsilon(2e-6));
 }
 
@@ -31,7 +32,7 @@ TEST_CASE("reynolds_ref: axisymmetric quadrature against closed forms", "[lubric
     CHECK(squeeze_force_axisymmetric(gap, 1e3 * w, mu, v) ==
           Approx(paraboloid_disc_force(h0, R, 1e3 * w, mu, v)).epsilon(1e-9));
     CHECK(squeeze_force_axisymmetric(gap, 1e6 * w, mu, v) ==
-          Approx(6 * kPi * mu * v * R * R / h0).epsilon(1e-9));
+          Approx(6 * std::numbers::pi * mu * v * R * R / h0).epsilon(1e-9));
     CHECK(squeeze_force_axisymmetric([=](double) { return h0; }, 1e-3, mu, v) ==
           Approx(stefan_disc_force(1e-3, h0, mu, v)).epsilon(1e-12));
   }

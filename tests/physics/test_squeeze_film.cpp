@@ -8,9 +8,10 @@
 #include <Eigen/Geometry>
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 
 #include "bubbledem/config.hpp"
-#include "bubbledem/experiment/trajectory.hpp"
+#include "bubbledem/run/trajectory.hpp"
 #include "bubbledem/physics/sei.hpp"
 #include "bubbledem/physics/squeeze_film.hpp"
 #include "physics/reynolds_reference.hpp"
@@ -20,11 +21,11 @@ using namespace bubbledem;
 using Catch::Detail::Approx;
 
 namespace {
-constexpr double kPi = 3.14159265358979323846, mu = 1e-3, v = 1;
+constexpr double mu = 1e-3, v = 1;
 using sei_test::R_b;
 
 // The closure's force 6 pi mu v R_eff^2 / h0 (before the range factor).
-double force_of(double radius_m, double h0) { return 6 * kPi * mu * v * radius_m * radius_m / h0; }
+double force_of(double radius_m, double h0) { return 6 * std::numbers::pi * mu * v * radius_m * radius_m / h0; }
 
 // A model film: nodes of area dA = (dA/dh) dh at gaps from h0 to h_top, fine in ln h.
 std::vector<FilmNode> model_film(double h0, double h_top, double (*rate)(double, double), double s = 1) {
@@ -58,7 +59,7 @@ Shape lathe(const std::vector<std::pair<double, double>>& rings, int sides) {
     int n = r > 0 ? sides : 1;
     idx.push_back({static_cast<int>(s.vertices_m.size()), n});
     for (int k = 0; k < n; ++k)
-      s.vertices_m.push_back({r * std::cos(2 * kPi * k / n), r * std::sin(2 * kPi * k / n), z});
+      s.vertices_m.push_back({r * std::cos(2 * std::numbers::pi * k / n), r * std::sin(2 * std::numbers::pi * k / n), z});
   }
   Eigen::Vector3d centre = Eigen::Vector3d::Zero();
   for (const auto& p : s.vertices_m) centre += p / static_cast<double>(s.vertices_m.size());
@@ -126,24 +127,24 @@ TEST_CASE("squeeze film closure: Taylor for a paraboloid, the elliptic law, Stef
   for (double h0 : {1e-9, 1e-7, 1e-5}) {
     CAPTURE(h0);
     // A paraboloid h0 + rho^2 / 2R: A(h) = 2 pi R (h - h0); cut at 30 h0 and continued.
-    auto paraboloid = [](double, double) { return 2 * kPi * 45e-6; };
+    auto paraboloid = [](double, double) { return 2 * std::numbers::pi * 45e-6; };
     SqueezeFilm p = closure(model_film(h0, 30 * h0, paraboloid), h0, 30 * h0);
     CHECK(p.radius_m == Approx(R).epsilon(2e-3));
     CHECK(p.shape_factor == Approx(1));
     // Elliptic: R_x = 2 um across an edge, R_y = 500 um along; A(h) = 2 pi sqrt(R_x R_y) (h - h0).
     const double Rx = 2e-6, Ry = 500e-6, S = elliptic_factor(Rx, Ry);
-    auto ellipse = [](double, double) { return 2 * kPi * std::sqrt(2e-6 * 500e-6); };
+    auto ellipse = [](double, double) { return 2 * std::numbers::pi * std::sqrt(2e-6 * 500e-6); };
     SqueezeFilm e = closure(model_film(h0, 30 * h0, ellipse, S), h0, 30 * h0);
     CHECK(force_of(e.radius_m, h0) ==
           Approx(reynolds_ref::squeeze_force_elliptic_paraboloid(h0, Rx, Ry, mu, v)).epsilon(4e-3));
     // A flat disc of radius a at the constant gap h0: one node.
     const double a = 45e-6;
-    SqueezeFilm d = closure({{h0, kPi * a * a, kPi * a * a * Eigen::Vector3d::UnitZ(), 1}}, h0, 30 * h0);
+    SqueezeFilm d = closure({{h0, std::numbers::pi * a * a, std::numbers::pi * a * a * Eigen::Vector3d::UnitZ(), 1}}, h0, 30 * h0);
     CHECK(force_of(d.radius_m, h0) == Approx(reynolds_ref::stefan_disc_force(a, h0, mu, v)).epsilon(1e-9));
   }
   // A paraboloid that ends (a disc rho <= rho_max): no continuation beyond its end.
   const double h0 = 1e-6, H = 3e-6;
-  auto cut = [](double h, double) { return h < 3e-6 ? 2 * kPi * 45e-6 : 0.0; };
+  auto cut = [](double h, double) { return h < 3e-6 ? 2 * std::numbers::pi * 45e-6 : 0.0; };
   SqueezeFilm c = closure(model_film(h0, 10 * h0, cut), h0, 10 * h0);
   CHECK(force_of(c.radius_m, h0) ==
         Approx(reynolds_ref::paraboloid_disc_force(h0, R, std::sqrt(2 * R * (H - h0)), mu, v)).epsilon(3e-3));
@@ -194,7 +195,7 @@ TEST_CASE("squeeze film of a rounded cone, vertex down: Reynolds' axisymmetric s
     SeiResult r = film_of(g, Eigen::Matrix3d::Identity(), x);
     double exact = reynolds_ref::squeeze_force_axisymmetric(
         [&](double rho) { return radial_gap(rho, h0 + height(rho)); }, b + r_e, mu, v);
-    double tip = 6 * kPi * mu * v * std::pow(r_e * R_b / (r_e + R_b), 2) / h0;  // the tip alone
+    double tip = 6 * std::numbers::pi * mu * v * std::pow(r_e * R_b / (r_e + R_b), 2) / h0;  // the tip alone
     std::printf("cone h0 %.1e  closure/Reynolds %.4f  tip alone/Reynolds %.4f\n", h0,
                 force_of(r.lubrication_radius_m, h0) / exact, tip / exact);
     // The reference projects the film on the bubble's tangent plane at the tip, the closure on
@@ -227,7 +228,7 @@ TEST_CASE("squeeze film of an edge across the bubble: the elliptic contact, and 
     // The rounded edge and its two faces (slope 1) under the bubble, by finite volumes: across
     // y the cylinder to |y| = r_e sin 45 deg, then the faces; along x the bubble's curvature.
     auto across = [&](double y) {
-      double c = r_e * std::sin(kPi / 4), ay = std::abs(y);
+      double c = r_e * std::sin(std::numbers::pi / 4), ay = std::abs(y);
       return ay <= c ? r_e - std::sqrt(r_e * r_e - y * y) : r_e * (1 - std::sqrt(2.0)) + ay;
     };
     auto gap = [&](double xx, double y) { return radial_gap(std::hypot(xx, y), h0 + across(y)); };

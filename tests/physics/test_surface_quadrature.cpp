@@ -10,7 +10,7 @@
 #include <random>
 
 #include "bubbledem/config.hpp"
-#include "bubbledem/experiment/trajectory.hpp"
+#include "bubbledem/run/trajectory.hpp"
 #include "bubbledem/physics/gap.hpp"
 #include "bubbledem/physics/sei.hpp"
 #include "physics/sei_fixtures.hpp"

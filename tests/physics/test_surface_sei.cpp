@@ -5,6 +5,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include "bubbledem/physics/forces.hpp"
 #include "bubbledem/physics/plate_laws.hpp"
@@ -16,7 +17,6 @@ using namespace bubbledem;
 using Catch::Detail::Approx;
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
 constexpr double R_b = 500e-6, R = 50e-6, R_star = R * R_b / (R + R_b);
 constexpr double kEpsR = 78.5, kKappa = 1 / 96e-9, kPsiP = -25.2e-3, kPsiB = -45e-3;
 constexpr double kA = 8.75e-21, kK = 2.62e-19;
@@ -30,13 +30,13 @@ Shape tessellated_hemisphere(double s0, double g) {
   s.vertices_m.push_back({0, 0, -R});
   std::vector<std::pair<int, int>> rings;  // first index, count
   double theta = 0, step = s0;
-  while (theta < kPi / 2) {
-    theta = std::min(theta + step / R, kPi / 2);
+  while (theta < std::numbers::pi / 2) {
+    theta = std::min(theta + step / R, std::numbers::pi / 2);
     step *= g;
-    int n = std::max(6, static_cast<int>(std::lround(2 * kPi * R * std::sin(theta) / step)));
+    int n = std::max(6, static_cast<int>(std::lround(2 * std::numbers::pi * R * std::sin(theta) / step)));
     rings.push_back({static_cast<int>(s.vertices_m.size()), n});
     for (int k = 0; k < n; ++k) {
-      double phi = 2 * kPi * k / n;
+      double phi = 2 * std::numbers::pi * k / n;
       s.vertices_m.push_back(
           {R * std::sin(theta) * std::cos(phi), R * std::sin(theta) * std::sin(phi), -R * std::cos(theta)});
     }
@@ -95,11 +95,11 @@ TEST_CASE("plate laws: P = -dE/dh, and Derjaguin 2 pi R* E(h) is MODEL.md's forc
           Approx(fd([](double x) {
             return plate::double_layer_energy_J_m2(kEpsR, kKappa, kPsiP, kPsiB, x);
           })).epsilon(1e-5));
-    CHECK(2 * kPi * R_star * plate::van_der_waals_energy_J_m2(kA, h) ==
+    CHECK(2 * std::numbers::pi * R_star * plate::van_der_waals_energy_J_m2(kA, h) ==
           Approx(forces::van_der_waals_N(kA, R_star, h)).epsilon(1e-12));
-    CHECK(2 * kPi * R_star * plate::hydrophobic_energy_J_m2(kK, h) ==
+    CHECK(2 * std::numbers::pi * R_star * plate::hydrophobic_energy_J_m2(kK, h) ==
           Approx(forces::hydrophobic_N(kK, R_star, h)).epsilon(1e-12));
-    CHECK(2 * kPi * R_star * plate::double_layer_energy_J_m2(kEpsR, kKappa, kPsiP, kPsiB, h) ==
+    CHECK(2 * std::numbers::pi * R_star * plate::double_layer_energy_J_m2(kEpsR, kKappa, kPsiP, kPsiB, h) ==
           Approx(forces::double_layer_N(kEpsR, R_star, kKappa, kPsiP, kPsiB, h)).epsilon(1e-9));
   }
 }
@@ -152,9 +152,9 @@ TEST_CASE("squeeze film of a finely tessellated sphere: Taylor in the thin film,
       double z = h + R - std::sqrt(R * R - rho * rho);
       return std::hypot(rho, R_b + z) - R_b;
     };
-    double F = 6 * kPi * 1e-3 * r.lubrication_radius_m * r.lubrication_radius_m / h;
+    double F = 6 * std::numbers::pi * 1e-3 * r.lubrication_radius_m * r.lubrication_radius_m / h;
     double reynolds = bubbledem::reynolds_ref::squeeze_force_axisymmetric(gap, R, 1e-3, 1);
-    double taylor = 6 * kPi * 1e-3 * R_star * R_star / h;
+    double taylor = 6 * std::numbers::pi * 1e-3 * R_star * R_star / h;
     INFO("closure/Reynolds " << F / reynolds << ", closure/Taylor " << F / taylor);
     // The analytic sphere's closed form, in the closure's own convention: the same.
     CHECK(r.lubrication_radius_m == Approx(sphere_squeeze_radius_m(R, R_b, h)).epsilon(0.01));

@@ -4,10 +4,11 @@
 #include <catch2/catch.hpp>
 #include <Eigen/Geometry>
 #include <cmath>
+#include <numbers>
 #include <sstream>
 
 #include "bubbledem/config.hpp"
-#include "bubbledem/experiment/trajectory.hpp"
+#include "bubbledem/run/trajectory.hpp"
 #include "bubbledem/physics/forces.hpp"
 #include "bubbledem/physics/gap.hpp"
 #include "bubbledem/physics/sei.hpp"
@@ -43,9 +44,9 @@ TEST_CASE("a rounded vertex against a flat face at the same gap: forces by R*_v 
     INFO("leaves vertex " << v.leaves << ", face " << f.leaves);
     // Face: plate against sphere, F = 2 pi R_b E(h); vertex: F = 2 pi R_v E(h).
     for (int l : {0, 2}) {
-      CHECK(f.force[l].z() == Approx(2 * 3.14159265358979 * R_b *
+      CHECK(f.force[l].z() == Approx(2 * std::numbers::pi * R_b *
                                      (l == 0 ? -8.75e-21 : -2.62e-19) /
-                                     (12 * 3.14159265358979 * h * h))
+                                     (12 * std::numbers::pi * h * h))
                                   .epsilon(0.02));
       CHECK(v.force[l].z() / f.force[l].z() == Approx(R_v / R_b).epsilon(0.03));
     }

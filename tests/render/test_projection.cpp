@@ -2,17 +2,17 @@
 // independent pinhole projection (written here, not the renderer's matrices) puts them.
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <numbers>
 
-#include "bubbledem/render/contact_line.hpp"
-#include "bubbledem/render/mesh.hpp"
-#include "bubbledem/render/scene.hpp"
+#include "render/contact_line.hpp"
+#include "render/mesh.hpp"
+#include "render/scene.hpp"
 
 using namespace bubbledem;
 using namespace bubbledem::render;
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr double R_b = 500e-6, R = 50e-6, h_crit = 61.5e-9;
 
 // A camera on the -y axis at height zc, looking along +y: image x = world x, image up = z.
@@ -20,7 +20,7 @@ struct Pinhole {
   double yc, zc, fov_deg;
   int w, h;
   std::pair<double, double> pixel(const Eigen::Vector3d& p) const {
-    const double f = (h / 2.0) / std::tan(fov_deg * kPi / 360);
+    const double f = (h / 2.0) / std::tan(fov_deg * std::numbers::pi / 360);
     const double depth = p.y() - yc;
     return {w / 2.0 + f * p.x() / depth, h / 2.0 - f * (p.z() - zc) / depth};
   }

@@ -137,4 +137,18 @@ TEST_CASE("render rejects missing or corrupt run directories and writes nothing"
     std::ofstream(d / "summary.json", std::ios::trunc) << "{ \"captured\": tru";
     expect_rejected(d, "summary.json: not valid JSON");
   }
+  SECTION("missing experiment.toml") {
+    const fs::path d = corrupted_run("noexperiment", [](std::string s) { return s; });
+    fs::remove(d / "experiment.toml");
+    expect_rejected(d, "experiment.toml: cannot open");
+  }
+  SECTION("an experiment.toml with a value out of range") {
+    const fs::path d = corrupted_run("badexperiment", [](std::string s) { return s; });
+    std::string toml = slurp(d / "experiment.toml");
+    const size_t at = toml.find("bubble.radius_um = ");
+    REQUIRE(at != std::string::npos);
+    toml.replace(at, toml.find('\n', at) - at, "bubble.radius_um = -5");
+    std::ofstream(d / "experiment.toml", std::ios::trunc) << toml;
+    expect_rejected(d, "bubble.radius_um: value -5");
+  }
 }

@@ -1,5 +1,5 @@
 #pragma once
-// Particle orientations at release ("postures"), MODEL.md section 6.
+// Particle orientations at release ("postures"), docs/model.md section 6.
 #include <Eigen/Geometry>
 #include <string>
 #include <vector>

@@ -4,7 +4,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "bubbledem/experiment/trajectory.hpp"
+#include "bubbledem/physics/trajectory_result.hpp"
 
 namespace bubbledem::io {
 

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "bubbledem/experiment/trajectory.hpp"
+#include "bubbledem/physics/trajectory_result.hpp"
 #include "bubbledem/shape.hpp"
 
 namespace bubbledem::io {

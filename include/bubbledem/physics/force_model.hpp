@@ -6,7 +6,7 @@
 // (contact spring, capillary stiffness) a stiffness matrix K, both acting on the normal
 // velocity of the closest point v_n = J u with J = [n^T, (r x n)^T], r = c - x. The step
 //   (M + dt C + dt/2 C_drag + dt^2 K) u' = (M - dt/2 C_drag) u + dt F
-// is then stable for any dt however stiff lubrication gets (MODEL.md section 8: its
+// is then stable for any dt however stiff lubrication gets (docs/model.md section 8: its
 // relaxation time is ~2e-8 s at h = 0.5 nm; implicit Euler damps it without ringing), and
 // second order in the Stokes relaxation (time m / 6 pi mu R = 1.8 ms) that sets the
 // accuracy of settling and sliding. The pose advances with u'. Lubrication, whose

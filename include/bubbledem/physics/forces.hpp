@@ -1,10 +1,12 @@
 #pragma once
-// The force laws of MODEL.md section 3 as pure functions. Normal forces are signed
+// The force laws of docs/model.md section 3 as pure functions. Normal forces are signed
 // magnitudes along n, the unit normal from the bubble centre towards the particle:
 // positive repels, negative attracts. SI units throughout.
+#include <numbers>
+
 namespace bubbledem::forces {
 
-constexpr double kPi = 3.14159265358979323846;
+constexpr double kPi = std::numbers::pi;  // TEMPORARY until sei/radial_rule use std::numbers::pi
 constexpr double kVacuumPermittivity_F_m = 8.854e-12;
 
 // [1] F_G = -(4/3) pi R^3 rho_p g, along z (the paper's eq. 1 lacks the pi).
@@ -52,7 +54,7 @@ double capillary_stiffness_N_m(double sigma, double alpha, double theta);
 double pressure_N(double R, double sigma, double R_b, double rho_l, double g, double H,
                   double alpha);
 
-// MODEL.md section 4: cos a = 1 - delta'/R for the penetration delta' >= 0 into the
+// docs/model.md section 4: cos a = 1 - delta'/R for the penetration delta' >= 0 into the
 // interface sphere of radius R_b + h_crit; clamped to [0, pi].
 double central_angle_rad(double delta_prime, double R);
 

@@ -1,5 +1,5 @@
 #pragma once
-// The particle-bubble gap from Bullet's GJK convex distance query (MODEL.md section 2).
+// The particle-bubble gap from Bullet's GJK convex distance query (docs/model.md section 2).
 #include <btBulletCollisionCommon.h>
 #include <BulletCollision/NarrowPhaseCollision/btGjkEpaPenetrationDepthSolver.h>
 #include <BulletCollision/NarrowPhaseCollision/btGjkPairDetector.h>

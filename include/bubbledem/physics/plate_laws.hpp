@@ -4,17 +4,17 @@
 // E(h) (J/m^2) of two parallel half-spaces at gap h, and the disjoining pressure
 // P(h) = -dE/dh (Pa, positive repels). Surface element integration (sei.hpp) sums P over
 // the particle's surface elements, each at its own gap. Derjaguin's approximation turns
-// them back into MODEL.md's forces 5-7: two spheres of reduced radius R* interact with
+// them back into docs/model.md's forces 5-7: two spheres of reduced radius R* interact with
 // F(h) = 2 pi R* E(h) (docs/surface_model.md, section 2).
 namespace bubbledem::plate {
 
 // van der Waals: E = -A / (12 pi h^2); P = -dE/dh = -A / (6 pi h^3).
-// Derjaguin: 2 pi R* E = -A R* / (6 h^2), MODEL.md force 5.
+// Derjaguin: 2 pi R* E = -A R* / (6 h^2), docs/model.md force 5.
 double van_der_waals_energy_J_m2(double A, double h);
 double van_der_waals_pressure_Pa(double A, double h);
 
 // Power-law hydrophobic: E = -K / (12 pi h^2); P = -K / (6 pi h^3).
-// Derjaguin: 2 pi R* E = -K R* / (6 h^2), MODEL.md force 7.
+// Derjaguin: 2 pi R* E = -K R* / (6 h^2), docs/model.md force 7.
 double hydrophobic_energy_J_m2(double K, double h);
 double hydrophobic_pressure_Pa(double K, double h);
 
@@ -23,7 +23,7 @@ double hydrophobic_pressure_Pa(double K, double h);
 //   P = -dE/dh = (eps0 eps_r kappa^2 / 2) [2 psi_p psi_b csch kh coth kh
 //                                          - (psi_p^2 + psi_b^2) csch^2 kh]
 // using d(coth x)/dx = -csch^2 x and d(csch x)/dx = -csch x coth x.
-// Derjaguin: with MODEL.md's p' = -kappa csch kh and q' = kappa (coth kh - 1),
+// Derjaguin: with docs/model.md's p' = -kappa csch kh and q' = kappa (coth kh - 1),
 // 2 pi R* E = -pi eps0 eps_r R* [2 psi_p psi_b p' + (psi_p^2 + psi_b^2) q'], force 6.
 double double_layer_energy_J_m2(double eps_r, double kappa, double psi_p, double psi_b,
                                 double h);

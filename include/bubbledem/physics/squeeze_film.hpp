@@ -1,5 +1,5 @@
 #pragma once
-// film.model = "surface": Reynolds' squeeze film at the actual gap (MODEL.md section 11,
+// film.model = "surface": Reynolds' squeeze film at the actual gap (docs/model.md section 11,
 // docs/surface_model.md section 3), from the facing surface of the rounded hull as surface
 // element integration sees it (sei.hpp): the projected area of the film at each local gap.
 //

@@ -4,7 +4,7 @@
 // it; a colour bar and a legend.
 #include <string>
 
-#include "bubbledem/experiment/capture_map.hpp"
+#include "bubbledem/run/capture_map.hpp"
 #include "bubbledem/render/image.hpp"
 
 namespace bubbledem::render {

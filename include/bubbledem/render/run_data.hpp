@@ -1,10 +1,13 @@
 #pragma once
 // A run directory as `bubbledem simulate` writes it, read back for rendering: the sampled
-// poses from trajectory.csv and the few parameters the pictures need from summary.json.
+// poses from trajectory.csv, the event times from summary.json and the parameters from
+// experiment.toml (through the experiment-file loader, as `simulate` reads it).
 #include <Eigen/Geometry>
 #include <optional>
 #include <string>
 #include <vector>
+
+#include "bubbledem/params.hpp"
 
 namespace bubbledem::render {
 
@@ -21,7 +24,8 @@ struct RunSample {
 
 struct RunData {
   std::string dir;
-  std::string shape_name;  // summary.json parameters."shape.name"
+  Params params;           // experiment.toml
+  std::string shape_name;  // shape.name
   double diameter_m = 0;
   double bubble_radius_m = 0;
   double contact_angle_deg = 0;
@@ -33,9 +37,9 @@ struct RunData {
   double t_last() const { return samples.back().t_s; }
 };
 
-// Reads DIR/trajectory.csv and DIR/summary.json. Throws InputError naming the file, line
-// and column for a missing directory or file, a header without a needed column, a
-// non-numeric or non-finite value, times out of order, or missing parameters.
+// Reads DIR/trajectory.csv, DIR/summary.json and DIR/experiment.toml. Throws InputError
+// naming the file, line and column for a missing directory or file, a header without a
+// needed column, a non-numeric or non-finite value, times out of order, or a bad key.
 RunData load_run(const std::string& dir);
 
 // The columns of trajectory.csv that rendering needs.

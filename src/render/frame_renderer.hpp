@@ -1,0 +1,36 @@
+#pragma once
+// Renders a run at any time: the particle's mesh in its interpolated pose, the bubble, the
+// contact line while attached, and the path so far if asked.
+#include "render/camera.hpp"
+#include "render/contact_line.hpp"
+#include "bubbledem/render/image.hpp"
+#include "render/mesh.hpp"
+#include "render/pose.hpp"
+#include "bubbledem/render/run_data.hpp"
+#include "bubbledem/render/view.hpp"
+#include "bubbledem/shape.hpp"
+
+namespace bubbledem::render {
+
+class FrameRenderer {
+ public:
+  FrameRenderer(const RunData& run, const ViewOptions& view);
+
+  Image render(double t_s);
+  // The camera used at time t (fixed, or following the particle).
+  Camera camera_at(double t_s) const;
+  const Shape& shape() const { return shape_; }
+
+ private:
+  const RunData& run_;
+  ViewOptions view_;
+  Shape shape_;
+  RenderMesh particle_;
+  double scene_radius_m_ = 0;  // holds the bubble and the whole path
+};
+
+// The contact line of `shape` at `pose` on the sphere of radius R_b + h_crit; empty while
+// the particle is not attached.
+std::vector<Segment> contact_line_at(const Shape& shape, const RunData& run, const Pose& pose);
+
+}  // namespace bubbledem::render

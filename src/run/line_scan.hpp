@@ -1,0 +1,45 @@
+#pragma once
+// Capture along one release ray as intervals (docs/study.md, "critical"): the outcome at
+// every scan point k = 0, m, 2m, ..., k_max of the grid, then a bisection down to two
+// adjacent grid points at every change of outcome between neighbouring scan points. Capture
+// need not be monotonic in the offset; an interval narrower than the scan step can be missed.
+#include <optional>
+#include <vector>
+
+#include "run/outcome_grid.hpp"
+
+namespace bubbledem {
+
+// Two adjacent grid points of different outcome: lo + 1 == hi.
+struct GridTransition {
+  long lo = 0, hi = 0;
+  bool capture_ends = true;  // captured at lo (inside), not at hi; false: the other way round
+  long captured_k() const { return capture_ends ? lo : hi; }
+};
+
+struct LineScan {
+  std::vector<GridTransition> transitions;  // inner to outer
+  bool captured_at_zero = false, captured_at_end = false;
+  long k_max = 0;
+};
+
+// Scan points per grid step: critical.scan_step_um in whole tolerance steps (at least 1).
+long scan_cells(const Params& p);
+
+LineScan scan_line(OutcomeGrid& g, long cells);
+
+// The captured intervals [first, last captured grid point], inner to outer.
+std::vector<std::pair<long, long>> captured_intervals(const LineScan& s);
+
+// The captured area fraction of the release plane if capture were the same at every
+// azimuth: sum over the intervals [a, b] of (b^2 - a^2) / R_b^2, that is
+// integral c(r) 2 pi r dr / (pi R_b^2) with the grid points standing for the intervals.
+double captured_area_fraction(const LineScan& s, double grid_m, double bubble_radius_m);
+
+// The outermost captured grid point (empty: none captured).
+std::optional<long> outermost_captured(const LineScan& s);
+
+// Captured exactly on [0, R_c] (or nowhere, or everywhere): the paper's assumption.
+bool is_monotonic(const LineScan& s);
+
+}  // namespace bubbledem

@@ -1,0 +1,35 @@
+#include "run/outcome_grid.hpp"
+
+#include <cmath>
+
+namespace bubbledem {
+
+OutcomeGrid::OutcomeGrid(const Model& m, double azimuth_rad, StopAt stop)
+    : m_(m), stop_(stop), cos_(std::cos(azimuth_rad)), sin_(std::sin(azimuth_rad)),
+      k_max_(std::lround(std::ceil((m.params.bubble_radius_m + m.circumscribed_radius_m()) /
+                                   m.params.critical_tolerance_m))),
+      start_(settle_freely(m)) {
+  steps_ = start_.steps;
+}
+
+TrajectoryResult OutcomeGrid::simulate(long k, StopAt to) {
+  // At azimuth 0 exactly x(k) and 0, so the +x line is the one docs/model.md section 6
+  // searches.
+  TrajectoryResult r = run_trajectory(m_, {x(k) * cos_, x(k) * sin_, to}, nullptr, &start_);
+  steps_ += r.steps - start_.steps;
+  ++trajectories_;
+  return r;
+}
+
+const GridRun& OutcomeGrid::run(long k) {
+  auto it = runs_.find(k);
+  if (it != runs_.end()) return it->second;
+  TrajectoryResult r = simulate(k, stop_);
+  GridRun g{r.captured,           r.events.B.has_value(), r.end_reason, r.collision_angle_deg(),
+            r.induction_time_s(), r.steps - start_.steps};
+  return runs_.emplace(k, std::move(g)).first->second;
+}
+
+TrajectoryResult OutcomeGrid::rerun(long k, StopAt to) { return simulate(k, to); }
+
+}  // namespace bubbledem

@@ -1,0 +1,154 @@
+#include "bubbledem/run/trajectory.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "bubbledem/physics/step.hpp"
+#include "run/stage_detector.hpp"
+
+namespace bubbledem {
+namespace {
+
+Sample sample_of(const State& st) {
+  Sample s;
+  ParticleState p = st.particle();
+  s.t_s = st.t_s;
+  s.x = p.x;
+  s.v = p.v;
+  s.omega = p.omega;
+  s.q = st.orientation();
+  s.h_m = st.gap.h_m;
+  s.alpha_rad = st.film.alpha_rad;
+  s.attached = st.film.attached;
+  s.normal_N = st.normal_N;
+  return s;
+}
+
+// docs/model.md section 5, "end"; plus the early stops of run.stop_at.
+std::optional<std::string> end_reason(const Model& m, StopAt stop_at, const State& st,
+                                      const StageDetector& det) {
+  const Params& p = m.params;
+  ParticleState s = st.particle();
+  if (st.film.attached) {
+    if (stop_at == StopAt::rupture) return "D";
+    if (stop_at == StopAt::stable_tpcl && det.events().E) return "E";
+    bool at_rest = s.v.norm() < p.rest_speed_m_s &&
+                   s.omega.norm() * m.circumscribed_radius_m() < p.rest_speed_m_s;
+    if (at_rest && det.events().E) return "rest";
+  } else if (s.x.z() < -(p.bubble_radius_m + 2 * m.derived.R)) {
+    return "passed";
+  }
+  if (st.t_s >= p.max_time_s) return "time_limit";
+  return std::nullopt;
+}
+
+void merge_event_rows(TrajectoryResult& r) {
+  for (const auto* e : {&r.events.B, &r.events.C, &r.events.D, &r.events.E, &r.events.end})
+    if (*e) r.samples.push_back(**e);
+  std::stable_sort(r.samples.begin(), r.samples.end(),
+                   [](const Sample& a, const Sample& b) { return a.t_s < b.t_s; });
+  r.samples.erase(std::unique(r.samples.begin(), r.samples.end(),
+                              [](const Sample& a, const Sample& b) { return a.t_s == b.t_s; }),
+                  r.samples.end());
+  for (auto& s : r.samples) s.stage = stage_at(r.events, s.t_s);
+}
+
+Eigen::Vector3d release_point(const Params& p, double x0_m, double y0_m) {
+  return {x0_m, y0_m, p.release_height_bubble_radii * p.bubble_radius_m};
+}
+
+// Appends s to the decimated samples when it reaches the next sampling time.
+void decimate(std::vector<Sample>& out, const Sample& s, double interval, double& next) {
+  if (s.t_s < next) return;
+  out.push_back(s);
+  next = (std::floor(s.t_s / interval) + 1) * interval;
+}
+
+// The state at the start of a run: at release, or the shared prefix moved to (x0, y0).
+State start_state(const Model& m, const RunSpec& spec, const SettledStart* start,
+                  TrajectoryResult& r, StageDetector& det) {
+  State st = initial_state(m, release_point(m.params, spec.x0_m, spec.y0_m));
+  if (!start) {
+    r.samples.push_back(sample_of(st));
+    return st;
+  }
+  Eigen::Vector3d shift(spec.x0_m, spec.y0_m, 0);
+  for (Sample s : start->samples) r.samples.push_back((s.x += shift, s));
+  Sample last = start->last;
+  last.x += shift;
+  restart(m, st, last.t_s, start->steps, {last.x, last.v, last.omega}, last.q);
+  det.observe(last, 0, false);
+  r.max_speed_m_s = start->max_speed_m_s;
+  det.seed_terminal_speed(start->max_speed_m_s);
+  return st;
+}
+
+}  // namespace
+
+RunSpec run_spec(const Params& p) { return {p.x0_m, p.y0_m, p.stop_at}; }
+
+SettledStart settle_freely(const Model& m) {
+  const Params& p = m.params;
+  State st = initial_state(m, release_point(p, 0, 0));
+  double z_stop = p.bubble_radius_m + m.derived.h_L + 2 * m.circumscribed_radius_m();
+  SettledStart out;
+  out.samples.push_back(sample_of(st));
+  double next_sample = p.sample_interval_s;
+  while (st.particle().x.z() > z_stop && st.t_s < p.max_time_s) {
+    step(m, st);
+    Sample s = sample_of(st);
+    out.max_speed_m_s = std::max(out.max_speed_m_s, s.speed());
+    decimate(out.samples, s, p.sample_interval_s, next_sample);
+  }
+  out.last = sample_of(st);
+  out.steps = st.steps;
+  return out;
+}
+
+TrajectoryResult run_trajectory(const Model& m, const RunSpec& spec, const ProgressFn& progress,
+                                const SettledStart* start) {
+  auto wall_start = std::chrono::steady_clock::now();
+  TrajectoryResult r;
+  r.params = m.params;
+  r.params.x0_m = spec.x0_m;
+  r.params.y0_m = spec.y0_m;
+  r.params.stop_at = spec.stop_at;
+  const Params& p = r.params;
+  r.shape_name = m.shape->name;
+  r.equivalent_radius_m = m.shape->equivalent_radius_m;
+
+  StageDetector det(m.derived.h_L, p.stable_alpha_rate_rad_s, p.stable_duration_s);
+  State st = start_state(m, spec, start, r, det);
+  double next_sample = (std::floor(st.t_s / p.sample_interval_s) + 1) * p.sample_interval_s;
+  double next_progress = 0.05;
+  std::optional<std::string> reason;
+  while (!reason) {
+    step(m, st);
+    Sample s = sample_of(st);
+    det.observe(s, st.alpha_rate_rad_s, st.ruptured_this_step);
+    r.max_speed_m_s = std::max(r.max_speed_m_s, s.speed());
+    decimate(r.samples, s, p.sample_interval_s, next_sample);
+    if (progress && s.t_s >= next_progress) {
+      progress(s.t_s, det.current_stage());
+      next_progress += 0.05;
+    }
+    reason = end_reason(m, spec.stop_at, st, det);
+    if (reason) det.finish(s);
+  }
+  r.events = det.events();
+  r.end_reason = *reason;
+  r.captured = st.film.attached;
+  r.terminal_velocity_m_s = det.terminal_speed();
+  r.steps = st.steps;
+  merge_event_rows(r);
+  r.wall_time_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  return r;
+}
+
+TrajectoryResult run_trajectory(const Params& p, const Shape& shape, const ProgressFn& progress) {
+  return run_trajectory(compile(p, shape), run_spec(p), progress);
+}
+
+}  // namespace bubbledem

@@ -1,0 +1,242 @@
+#include "study/report_models.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <optional>
+
+#include "study/paper/paper_reference.hpp"
+
+namespace bubbledem::study {
+namespace {
+
+using Opt = std::optional<double>;
+
+struct Quantity {
+  const char* name;
+  const char* unit;
+  std::function<double(const Group&)> get;
+  int decimals;
+};
+const Quantity kQuantities[] = {
+    {"φ_c", "°", [](const Group& g) { return g.angle_deg.mean; }, 2},
+    {"P_cap", "%", [](const Group& g) { return g.capture_percent.mean; }, 2},
+    {"τ_c", "ms", [](const Group& g) { return g.induction_ms.mean; }, 1},
+};
+
+std::string cell(Opt v, int decimals) { return v ? fmt::format("{:.{}f}", *v, decimals) : "–"; }
+
+// The paper's value for one shape and angle, where docs/model.md section 10 gives it.
+Opt paper_value(int quantity, const std::string& shape, double theta) {
+  if (std::abs(theta - 55.4) > 1e-6) return std::nullopt;
+  if (quantity == 0) {
+    if (shape == "irregular-a") return paper::kPhiA_55;
+    if (shape == "irregular-e") return paper::kPhiE_55;
+    if (shape == "irregular-f") return paper::kPhiF_55;
+  } else if (quantity == 1) {
+    if (shape == "irregular-a") return paper::kPA_55;
+    if (shape == "irregular-f") return paper::kPF_55;
+  } else {
+    if (shape == "sphere") return paper::kTauSphere_55;
+    if (shape == "irregular-a") return paper::kTauA_55;
+    if (shape == "irregular-f") return paper::kTauF_55;
+  }
+  return std::nullopt;
+}
+
+// The paper's shape effect at each angle: irregular minus sphere (sphere minus irregular for
+// tau_c, which the paper reports shorter for irregular shapes).
+double paper_effect(int quantity, int theta_index) {
+  return quantity == 0   ? paper::kPhiIrregularMinusSphere[theta_index]
+         : quantity == 1 ? paper::kPIrregularMinusSphere[theta_index]
+                         : paper::kTauSphereMinusIrregular[theta_index];
+}
+
+struct Models {
+  const Study& s;
+  const std::vector<Group>& groups;
+  size_t axis;                                        // the axis compared
+  std::function<std::string(const std::string&)> name;  // "paper model", "r_e = 2 µm"
+  // At this axis value ("" where the axis does not apply: the sphere), and at the first
+  // value of every other further axis.
+  bool at(const std::vector<std::string>& labels, const std::string& value) const {
+    return (labels[axis] == value || labels[axis].empty()) && s.at_first_values(labels, axis);
+  }
+  const Group* find(const std::string& value, const std::string& shape, double theta) const {
+    for (const auto& g : groups)
+      if (at(g.labels, value) && g.labels[0] == shape && std::abs(g.theta_deg - theta) < 1e-6)
+        return &g;
+    return nullptr;
+  }
+  Opt get(int q, const std::string& value, const std::string& shape, double theta) const {
+    const Group* g = find(value, shape, theta);
+    return g ? Opt(kQuantities[q].get(*g)) : std::nullopt;
+  }
+  // mean(a-f) - sphere (sphere - mean(a-f) for tau_c), when every shape is there.
+  Opt effect(int q, const std::string& value, double theta) const {
+    Opt sphere = get(q, value, "sphere", theta);
+    double sum = 0;
+    for (const char* n : paper::kIrregular) {
+      Opt v = get(q, value, n, theta);
+      if (!v || !sphere) return std::nullopt;
+      sum += *v / paper::kIrregular.size();
+    }
+    return q == 2 ? *sphere - sum : sum - *sphere;
+  }
+};
+
+std::string per_shape_table(const Models& M) {
+  const auto& models = M.s.axes[M.axis].labels;
+  std::string head = "| shape | θ (°) |", rule = "| --- | ---: |";
+  for (const auto& q : kQuantities) {
+    for (const auto& m : models) head += fmt::format(" {} {} ({}) |", q.name, M.name(m), q.unit);
+    head += fmt::format(" {} paper ({}) |", q.name, q.unit);
+    for (size_t k = 0; k <= models.size(); ++k) rule += " ---: |";
+  }
+  std::string t = head + "\n" + rule + "\n";
+  for (const auto& shape : M.s.axes[0].labels)
+    for (const auto& theta : M.s.axes[M.s.axis_index("theta_deg")].labels) {
+      double th = std::stod(theta);
+      if (!M.find(models.front(), shape, th)) continue;
+      t += fmt::format("| {} | {} |", shape, theta);
+      for (int q = 0; q < 3; ++q) {
+        for (const auto& m : models) t += " " + cell(M.get(q, m, shape, th), kQuantities[q].decimals) + " |";
+        t += " " + cell(paper_value(q, shape, th), kQuantities[q].decimals) + " |";
+      }
+      t += "\n";
+    }
+  return t + "\n";
+}
+
+// The share of the paper's shape effect a model gives, averaged over the angles it has.
+std::string effect_rows(const Models& M, std::string& verdict) {
+  const auto& models = M.s.axes[M.axis].labels;
+  std::string t = "| quantity | θ (°) | paper |";
+  for (const auto& m : models) t += fmt::format(" {} |", M.name(m));
+  t += "\n| --- | ---: | ---: |";
+  for (size_t k = 0; k < models.size(); ++k) t += " ---: |";
+  t += "\n";
+  for (int q = 0; q < 3; ++q) {
+    std::vector<double> paper_sum(models.size(), 0), model_sum(models.size(), 0);
+    std::vector<int> n(models.size(), 0);
+    for (int i = 0; i < 3; ++i) {
+      double th = paper::kTheta_deg[i], pe = paper_effect(q, i);
+      std::string row;
+      bool any = false;
+      for (size_t k = 0; k < models.size(); ++k) {
+        Opt e = M.effect(q, models[k], th);
+        row += " " + (e ? fmt::format("{:+.{}f}", *e, kQuantities[q].decimals) : std::string("–")) + " |";
+        if (e) any = true, paper_sum[k] += pe, model_sum[k] += *e, ++n[k];
+      }
+      if (any)
+        t += fmt::format("| {} {} ({}) | {} | {:+.{}f} |{}\n", q == 2 ? "sphere − mean(a–f)" : "mean(a–f) − sphere",
+                         kQuantities[q].name, kQuantities[q].unit, th, pe, kQuantities[q].decimals, row);
+    }
+    for (size_t k = 0; k < models.size(); ++k)
+      if (n[k] > 0)
+        verdict += fmt::format("- {}, {}: {:.0f} % of the paper's shape effect "
+                               "(mean over {} angle{}: {:+.{}f} {} against the paper's {:+.{}f} {}).\n",
+                               kQuantities[q].name, M.name(models[k]), 100 * model_sum[k] / paper_sum[k], n[k],
+                               n[k] > 1 ? "s" : "", model_sum[k] / n[k], kQuantities[q].decimals,
+                               kQuantities[q].unit, paper_sum[k] / n[k], kQuantities[q].decimals,
+                               kQuantities[q].unit);
+  }
+  return t + "\n";
+}
+
+// The cases of one outcome, by shape and posture, each with its contact angles:
+// "irregular-a posture 7 (θ = 35.6, 55.4, 85.7°)".
+std::string outcome_list(const Study& s, const std::vector<const Case*>& of) {
+  size_t posture = s.axis_index("posture");
+  std::vector<std::pair<std::string, std::string>> groups;  // (shape and posture, angles)
+  for (const Case* c : of) {
+    std::string key = c->labels[0];
+    if (posture < c->labels.size() && !c->labels[posture].empty()) key += " posture " + c->labels[posture];
+    auto g = std::find_if(groups.begin(), groups.end(), [&](const auto& e) { return e.first == key; });
+    if (g == groups.end()) groups.emplace_back(key, c->labels[1]);
+    else g->second += ", " + c->labels[1];
+  }
+  std::string out;
+  for (const auto& [key, angles] : groups)
+    out += fmt::format("{}{} (θ = {}°)", out.empty() ? "" : "; ", key, angles);
+  return out;
+}
+
+// Cases whose whole offset range had one outcome (critical.hpp), per axis value.
+std::string uniform_outcomes(const Models& M, const std::vector<Case>& cases,
+                             const std::vector<nlohmann::json>& records) {
+  const Study& s = M.s;
+  std::string out;
+  for (const auto& m : s.axes[M.axis].labels) {
+    int n = 0;
+    std::vector<const Case*> never, always;
+    for (size_t i = 0; i < cases.size() && i < records.size(); ++i) {
+      if (cases[i].labels[M.axis] != m || !M.at(cases[i].labels, m)) continue;
+      ++n;
+      std::string o = records[i].value("outcome", "bracketed");
+      if (o == "never_captured") never.push_back(&cases[i]);
+      if (o == "always_captured") always.push_back(&cases[i]);
+    }
+    if (!never.empty())
+      out += fmt::format("- {}: {} of {} cases never captured at any offset (R_c = 0, "
+                         "P_cap = 0, φ_c the head-on run's collision angle, ≈ 0°; they enter "
+                         "the means as such): {}.\n",
+                         M.name(m), never.size(), n, outcome_list(s, never));
+    if (!always.empty())
+      out += fmt::format("- {}: {} of {} cases captured at every offset up to the "
+                         "search's limit: {}.\n",
+                         M.name(m), always.size(), n, outcome_list(s, always));
+  }
+  return out.empty() ? "" : out + "\n";
+}
+
+// One section per further axis that a study may compare side by side.
+struct AxisSection {
+  const char* column;
+  const char* title;
+  const char* intro;
+  const char* each;  // "each model", "each edge radius"
+  std::string (*name)(const std::string&);
+};
+const AxisSection kSections[] = {
+    {"film_model", "Film models side by side (`film_models` axis)",
+     "Means over the postures, per shape and contact angle, under each film model; the paper's "
+     "value where MODEL.md section 10 gives one (all at θ = 55.4°). The sphere is the same "
+     "under both models (the analytic sphere is its own Derjaguin limit).",
+     "each model", [](const std::string& m) { return m + " model"; }},
+    {"edge_radius_um", "By edge radius (`edge_radii_um` axis)",
+     "Means over the postures, per shape and contact angle, at each edge and vertex rounding "
+     "radius r_e (`shape.edge_radius_um`, which acts only under film.model = \"surface\"); the "
+     "paper's value where MODEL.md section 10 gives one (all at θ = 55.4°). The sphere has no "
+     "edges: one case per angle.",
+     "each edge radius", [](const std::string& m) { return "r_e = " + m + " µm"; }},
+};
+
+std::string axis_section(const AxisSection& d, const Study& s, const std::vector<Case>& cases,
+                         const std::vector<nlohmann::json>& records, const std::vector<Group>& groups) {
+  size_t axis = s.axis_index(d.column);
+  if (axis >= s.axes.size() || s.axes[axis].labels.size() < 2) return "";
+  Models M{s, groups, axis, d.name};
+  std::string verdict;
+  std::string effects = effect_rows(M, verdict);
+  return fmt::format("## {}\n\n{}\n\n", d.title, d.intro) + per_shape_table(M) +
+         uniform_outcomes(M, cases, records) +
+         fmt::format("### How much of the paper's shape effect {} reproduces\n\n", d.each) +
+         "The paper's shape effect is the mean of irregular-a…f minus the sphere (for τ_c the "
+         "sphere minus the mean: the paper finds irregular particles faster).\n\n" +
+         (verdict.empty() ? "Not all seven shapes are in this study.\n\n" : effects + verdict + "\n");
+}
+
+}  // namespace
+
+std::string further_axis_sections(const Study& s, const std::vector<Case>& cases,
+                                  const std::vector<nlohmann::json>& records,
+                                  const std::vector<Group>& groups) {
+  std::string out;
+  for (const auto& d : kSections) out += axis_section(d, s, cases, records, groups);
+  return out;
+}
+
+}  // namespace bubbledem::study

@@ -1,0 +1,76 @@
+#!/usr/bin/env python3
+"""The layers of the source tree (DESIGN.md, README "Layout"), checked from the #include lines.
+
+Each layer may include only itself and the layers below it:
+  base < model < geometry < physics < io < run < study < render < app
+(render reads run directories and draws: above io and run). A header
+under include/bubbledem/ must include only public headers (bubbledem/...), so that a user of
+the library needs no src/ path. Also: no source file over 400 lines, apart from the ones
+listed in LONG_FILES with the reason.
+
+  tools/check_layers.py [REPO_DIR]      exit 0 when clean; lists every violation otherwise
+"""
+import os
+import re
+import sys
+
+ORDER = ["base", "model", "geometry", "physics", "io", "run", "study", "render", "app"]
+# Public headers at include/bubbledem/ itself belong to these layers.
+TOP = {"error.hpp": "base", "config.hpp": "model", "params.hpp": "model", "shape.hpp": "geometry"}
+MAX_LINES = 400
+LONG_FILES = {}  # path -> why it may be longer
+
+INCLUDE = re.compile(r'^\s*#\s*include\s+"([^"]+)"', re.M)
+
+
+def layer_of_include(path):
+    """The layer of an include path as written: bubbledem/<layer>/x.hpp or <layer>/x.hpp."""
+    parts = path.split("/")
+    if parts[0] == "bubbledem":
+        return TOP.get(parts[1]) if len(parts) == 2 else parts[1]
+    return parts[0] if parts[0] in ORDER else None
+
+
+def layer_of_file(rel):
+    parts = rel.split("/")
+    if parts[0] == "include":
+        return TOP.get(parts[2]) if len(parts) == 3 else parts[2]
+    return parts[1]
+
+
+def main():
+    root = sys.argv[1] if len(sys.argv) > 1 else os.path.join(os.path.dirname(__file__), "..")
+    problems = []
+    for top in ("src", "include"):
+        for dirpath, _, names in os.walk(os.path.join(root, top)):
+            for name in sorted(names):
+                if not name.endswith((".cpp", ".hpp")):
+                    continue
+                full = os.path.join(dirpath, name)
+                rel = os.path.relpath(full, root)
+                text = open(full, encoding="utf-8").read()
+                own = layer_of_file(rel)
+                if own not in ORDER:
+                    problems.append(f"{rel}: not in a known layer ({', '.join(ORDER)})")
+                    continue
+                lines = text.count("\n")
+                if lines > MAX_LINES and rel not in LONG_FILES:
+                    problems.append(f"{rel}: {lines} lines (more than {MAX_LINES})")
+                for inc in INCLUDE.findall(text):
+                    if top == "include" and not inc.startswith("bubbledem/"):
+                        problems.append(f"{rel}: public header includes the internal \"{inc}\"")
+                    layer = layer_of_include(inc)
+                    if layer is None:
+                        continue
+                    if layer not in ORDER:
+                        problems.append(f"{rel}: includes \"{inc}\" from an unknown layer")
+                    elif ORDER.index(layer) > ORDER.index(own):
+                        problems.append(f"{rel} ({own}) includes \"{inc}\" ({layer}, a layer above)")
+    for p in problems:
+        print(p)
+    print(f"check_layers: {len(problems)} problem(s)" if problems else "check_layers: clean")
+    return 1 if problems else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
