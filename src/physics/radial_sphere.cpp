@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 #include <vector>
 
 #include "physics/radial_quadrature.hpp"
@@ -45,25 +46,20 @@ Fan make_sphere_fan(const Vector3d& u0, const Vector3d& e1, const Vector3d& e2, 
 
 double angle_between(const Vector3d& a, const Vector3d& b) { return std::atan2(a.cross(b).norm(), a.dot(b)); }
 
-}  // namespace
+// A sphere patch's cone about u0: its signed spherical fans, the gaps where Theta kinks (the
+// caller's breaks, the gaps of the fans' great circles and of the corners), and its nearest
+// and farthest polar angle from u0.
+struct SphereCone {
+  std::vector<Fan> fans;
+  std::vector<double> kinks;
+  double psi_min = kPi, psi_max = 0;
+};
 
-bool sphere_patch_nodes(const SpherePatch& s, const Vector3d& o, double R_b, double h_max,
-                        const std::vector<double>& breaks, std::vector<GapNode>& out) {
-  const Vector3d to_o = o - s.centre;
-  const double D = to_o.norm(), r_e = s.radius;
-  const Vector3d u0 = to_o / D, e1 = u0.unitOrthogonal(), e2 = u0.cross(e1);
-  const double h_near = D - r_e - R_b;  // at psi = 0, the normal towards o
-  // 1 - cos psi at gap h, and the gap at polar angle psi, without cancellation:
-  // r^2 = (D - r_e)^2 + 2 r_e D (1 - cos psi).
-  auto one_minus_cos = [&](double h) { return (h - h_near) * (R_b + h + D - r_e) / (2 * r_e * D); };
-  auto gap = [&](double psi) {
-    double omc = 2 * std::pow(std::sin(0.5 * psi), 2);
-    double r = std::sqrt((D - r_e) * (D - r_e) + 2 * r_e * D * omc);
-    return h_near + 2 * r_e * D * omc / (r + D - r_e);
-  };
-  const auto& C = s.cone;
+// From the cone's normals C (in order around it); gap(psi) is the gap at polar angle psi.
+template <class Gap>
+SphereCone sphere_cone(const std::vector<Vector3d>& C, const Vector3d& u0, const Vector3d& e1,
+                       const Vector3d& e2, const std::vector<double>& breaks, Gap gap) {
   const size_t n = C.size();
-  if (n < 3) return false;
   Vector3d axis = Vector3d::Zero(), turn = Vector3d::Zero();
   for (size_t i = 0; i < n; ++i) axis += C[i], turn += C[i].cross(C[(i + 1) % n]);
   double orientation = turn.dot(axis) > 0 ? 1 : -1;
@@ -86,16 +82,40 @@ bool sphere_patch_nodes(const SpherePatch& s, const Vector3d& o, double R_b, dou
     fans.push_back(f);
   }
   if (inside) psi_min = 0;
-  double h_min = gap(psi_min), h_top = std::min({gap(psi_max), h_max, gap(std::acos(r_e / D))});
+  return {std::move(fans), std::move(kinks), psi_min, psi_max};
+}
+
+}  // namespace
+
+bool sphere_patch_nodes(const SpherePatch& s, const Vector3d& o, double R_b, double h_max,
+                        const std::vector<double>& breaks, std::vector<GapNode>& out) {
+  const Vector3d to_o = o - s.centre;
+  const double D = to_o.norm(), r_e = s.radius;
+  const Vector3d u0 = to_o / D, e1 = u0.unitOrthogonal(), e2 = u0.cross(e1);
+  const double h_near = D - r_e - R_b;  // at psi = 0, the normal towards o
+  // 1 - cos psi at gap h, and the gap at polar angle psi, without cancellation:
+  // r^2 = (D - r_e)^2 + 2 r_e D (1 - cos psi).
+  auto one_minus_cos = [&](double h) { return (h - h_near) * (R_b + h + D - r_e) / (2 * r_e * D); };
+  auto gap = [&](double psi) {
+    double omc = 2 * std::pow(std::sin(0.5 * psi), 2);
+    double r = std::sqrt((D - r_e) * (D - r_e) + 2 * r_e * D * omc);
+    return h_near + 2 * r_e * D * omc / (r + D - r_e);
+  };
+  const auto& C = s.cone;
+  const size_t n = C.size();
+  if (n < 3) return false;
+  const SphereCone cone = sphere_cone(C, u0, e1, e2, breaks, gap);
+  double h_min = gap(cone.psi_min),
+         h_top = std::min({gap(cone.psi_max), h_max, gap(std::acos(r_e / D))});
   if (h_top <= h_min) return true;
-  gap_integral(h_min, h_top, kinks, [&](double h, double dh) {
+  gap_integral(h_min, h_top, cone.kinks, [&](double h, double dh) {
     double omc = std::max(0.0, one_minus_cos(h)), cos_psi = 1 - omc;
     double sin_psi = std::sqrt(std::max(0.0, omc * (2 - omc)));
     double facing = D * cos_psi - r_e;  // r times the facing weight w
     if (facing <= 0) return;
     double theta = 0;
     Vector2d v = Vector2d::Zero();
-    for (const Fan& f : fans)
+    for (const Fan& f : cone.fans)
       if (f.sign != 0) add_arcs(f, sin_psi > 0 ? f.d * cos_psi / sin_psi : 1, theta, v);
     if (theta <= 0) return;
     double r = R_b + h, f = dh * (r_e / D) * facing;
