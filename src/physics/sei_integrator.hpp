@@ -156,4 +156,8 @@ class Integrator {
   SeiResult out_;
 };
 
+// The hull's edge cylinders into the integrator (sei_edges.cpp).
+void integrate_edges(Integrator& in, const SurfaceGeometry& g, double R_b,
+                     SeiSettings::Rule rule);
+
 }  // namespace bubbledem::sei
