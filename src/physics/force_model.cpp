@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "bubbledem/physics/forces.hpp"
+#include "physics/forces.hpp"
 #include "bubbledem/physics/squeeze_film.hpp"
 
 namespace bubbledem {

@@ -1,4 +1,4 @@
-#include "bubbledem/physics/forces.hpp"
+#include "physics/forces.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,9 +1,9 @@
-#include "bubbledem/physics/plate_laws.hpp"
+#include "physics/plate_laws.hpp"
 
 #include <cmath>
 #include <numbers>
 
-#include "bubbledem/physics/forces.hpp"
+#include "physics/forces.hpp"
 
 namespace bubbledem::plate {
 namespace {

@@ -1,13 +1,14 @@
 // The cylinder patch's radial rule (radial_rule.hpp), a rounded edge: its frame about the
 // bubble centre, the arcs of each circle of the plane (sigma, eta) inside its rectangle, and
 // its nodes. The angular sums over the arcs are in radial_cylinder_series.cpp.
-#include "bubbledem/physics/radial_rule.hpp"
+#include "physics/radial_rule.hpp"
 
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <utility>
 #include <vector>
+#include <numbers>
 
 #include "physics/radial_cylinder.hpp"
 
@@ -31,7 +32,7 @@ CylinderFrame cylinder_frame(const CylinderPatch& c, const Vector3d& o) {
   // The patch's psi in [-phi_dir, angle - phi_dir] (mod 2 pi) within the facing |psi| <
   // psi_face: one interval, both being shorter than pi.
   double lo = 0, hi = 0;
-  for (double shift : {0.0, -2 * kPi, 2 * kPi}) {
+  for (double shift : {0.0, -2 * std::numbers::pi, 2 * std::numbers::pi}) {
     lo = std::max(shift - phi_dir, -psi_face), hi = std::min(shift + c.angle - phi_dir, psi_face);
     if (hi > lo) break;
   }
@@ -54,7 +55,7 @@ void intersect(const Arcs& in, const Arc& y, Arcs& out) {
   out.n = 0;
   for (int i = 0; i < in.n; ++i) {
     const Arc& x = in.arc[i];
-    for (double shift : {-2 * kPi, 0.0, 2 * kPi}) {
+    for (double shift : {-2 * std::numbers::pi, 0.0, 2 * std::numbers::pi}) {
       Angle lo = y.lo.a + shift > x.lo.a ? shifted(y.lo, shift) : x.lo;
       Angle hi = y.hi.a + shift < x.hi.a ? shifted(y.hi, shift) : x.hi;
       if (hi.a > lo.a && out.n < static_cast<int>(out.arc.size())) out.arc[out.n++] = {lo, hi};
@@ -68,7 +69,7 @@ void intersect(const Arcs& in, const Arc& y, Arcs& out) {
 Arcs rectangle_arcs(const CylinderFrame& f, double rho) {
   Arcs arcs;
   if (f.sigma0 >= rho || f.sigma1 <= -rho || f.eta0 >= rho || f.eta1 <= -rho) return arcs;
-  arcs.arc[arcs.n++] = {{0, 0, 1}, {2 * kPi, 0, 1}};  // the whole circle
+  arcs.arc[arcs.n++] = {{0, 0, 1}, {2 * std::numbers::pi, 0, 1}};  // the whole circle
   Arcs cut;
   auto keep = [&](const Arc& a) {
     intersect(arcs, a, cut);
@@ -81,15 +82,15 @@ Arcs rectangle_arcs(const CylinderFrame& f, double rho) {
   }
   if (f.sigma1 < rho) {  // cos chi <= sigma1 / rho
     double c = f.sigma1 / rho, s = std::sqrt(1 - c * c), a = std::acos(c);
-    keep({{a, s, c}, {2 * kPi - a, -s, c}});
+    keep({{a, s, c}, {2 * std::numbers::pi - a, -s, c}});
   }
   if (f.eta0 > -rho) {  // sin chi >= eta0 / rho
     double s = f.eta0 / rho, c = std::sqrt(1 - s * s), a = std::asin(s);
-    keep({{a, s, c}, {kPi - a, s, -c}});
+    keep({{a, s, c}, {std::numbers::pi - a, s, -c}});
   }
   if (f.eta1 < rho) {  // sin chi <= eta1 / rho
     double s = f.eta1 / rho, c = std::sqrt(1 - s * s), a = std::asin(s);
-    keep({{kPi - a, s, -c}, {2 * kPi + a, s, c}});
+    keep({{std::numbers::pi - a, s, -c}, {2 * std::numbers::pi + a, s, c}});
   }
   return arcs;
 }

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 namespace bubbledem::radial {
 
@@ -21,13 +22,13 @@ namespace {
 // `arc(t1, t2)` gets each arc's ends in the fan's frame (angles from its line's normal).
 template <class Arc>
 void for_each_arc(const Fan& f, double c, Arc arc) {
-  Angle minus{0, 0, 1}, plus{0, 0, 1}, wrap{2 * kPi, 0, 1};  // -alpha, alpha and 2 pi - alpha
+  Angle minus{0, 0, 1}, plus{0, 0, 1}, wrap{2 * std::numbers::pi, 0, 1};  // -alpha, alpha and 2 pi - alpha
   if (c < 1) {
     c = std::max(c, -1.0);
     double s = std::sqrt(std::max(0.0, 1 - c * c)), alpha = std::acos(c);
     minus = {-alpha, -s, c};
     plus = {alpha, s, c};
-    wrap = {2 * kPi - alpha, -s, c};
+    wrap = {2 * std::numbers::pi - alpha, -s, c};
   }
   auto clipped = [&](const Angle& t1, const Angle& t2) {
     if (t2.a > t1.a) arc(t1, t2);

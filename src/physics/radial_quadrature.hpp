@@ -6,16 +6,15 @@
 #include <array>
 #include <cmath>
 #include <vector>
+#include <numbers>
 
-#include "bubbledem/physics/forces.hpp"
-#include "bubbledem/physics/gauss_legendre.hpp"
+#include "physics/forces.hpp"
+#include "physics/gauss_legendre.hpp"
 
 namespace bubbledem::radial {
 
 using Eigen::Vector2d;
 using Eigen::Vector3d;
-
-using forces::kPi;
 
 // Points per gap panel and per arc (cylinder patches whose circles are wider than their
 // facing strip), and the growth of the gap between panel ends.
@@ -29,8 +28,8 @@ struct PanelRule {
   PanelRule() {
     for (int j = 0; j < kPanelPoints; ++j) {
       double u = 0.5 * (Gauss<kPanelPoints>::x[j] + 1);
-      at[j] = 0.5 * (1 - std::cos(kPi * u));
-      weight[j] = 0.5 * kPi * std::sin(kPi * u) * 0.5 * Gauss<kPanelPoints>::w[j];
+      at[j] = 0.5 * (1 - std::cos(std::numbers::pi * u));
+      weight[j] = 0.5 * std::numbers::pi * std::sin(std::numbers::pi * u) * 0.5 * Gauss<kPanelPoints>::w[j];
     }
   }
 };

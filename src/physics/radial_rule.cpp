@@ -2,7 +2,7 @@
 // about the perpendicular's foot, and its nodes. The sphere patch's rule is in
 // radial_sphere.cpp, the cylinder patch's in radial_cylinder.cpp, their shared pieces in
 // radial_quadrature.cpp.
-#include "bubbledem/physics/radial_rule.hpp"
+#include "physics/radial_rule.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,11 +1,12 @@
 // The sphere patch's radial rule (radial_rule.hpp), a rounded vertex: its cone as signed
 // spherical fans about the direction towards the bubble centre, and its nodes.
-#include "bubbledem/physics/radial_rule.hpp"
+#include "physics/radial_rule.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <utility>
 #include <vector>
+#include <numbers>
 
 #include "physics/radial_quadrature.hpp"
 
@@ -37,8 +38,8 @@ Fan make_sphere_fan(const Vector3d& u0, const Vector3d& e1, const Vector3d& e2, 
   f.lo = angle_of(Vector2d(P.dot(e1), P.dot(e2)), f.normal, f.tangent);
   f.hi = angle_of(Vector2d(Q.dot(e1), Q.dot(e2)), f.normal, f.tangent);
   double span = f.hi.a - f.lo.a;
-  if (span > kPi) span -= 2 * kPi;
-  if (span <= -kPi) span += 2 * kPi;
+  if (span > std::numbers::pi) span -= 2 * std::numbers::pi;
+  if (span <= -std::numbers::pi) span += 2 * std::numbers::pi;
   if (span < 0) std::swap(f.lo, f.hi), span = -span;
   f.hi.a = f.lo.a + span;  // may pass pi: the wedge is contiguous
   return f;
@@ -52,7 +53,7 @@ double angle_between(const Vector3d& a, const Vector3d& b) { return std::atan2(a
 struct SphereCone {
   std::vector<Fan> fans;
   std::vector<double> kinks;
-  double psi_min = kPi, psi_max = 0;
+  double psi_min = std::numbers::pi, psi_max = 0;
 };
 
 // From the cone's normals C (in order around it); gap(psi) is the gap at polar angle psi.
@@ -66,7 +67,7 @@ SphereCone sphere_cone(const std::vector<Vector3d>& C, const Vector3d& u0, const
   std::vector<Fan> fans;
   std::vector<double> kinks = breaks;
   bool inside = true;
-  double psi_min = kPi, psi_max = 0;
+  double psi_min = std::numbers::pi, psi_max = 0;
   for (size_t i = 0; i < n; ++i) {
     const Vector3d &P = C[i], &Q = C[(i + 1) % n];
     Fan f = make_sphere_fan(u0, e1, e2, P, Q, orientation);
@@ -76,7 +77,7 @@ SphereCone sphere_cone(const std::vector<Vector3d>& C, const Vector3d& u0, const
     // The arc's nearest point to u0: the great circle's, if it lies on the arc.
     Vector3d N = P.cross(Q).normalized(), q = (u0 - u0.dot(N) * N).normalized();
     bool on_arc = P.cross(q).dot(N) >= 0 && q.cross(Q).dot(N) >= 0;
-    psi_min = std::min({psi_min, to_P, on_arc ? angle_between(u0, q) : kPi});
+    psi_min = std::min({psi_min, to_P, on_arc ? angle_between(u0, q) : std::numbers::pi});
     if (f.sign != 0) kinks.push_back(gap(std::atan(f.d)));
     kinks.push_back(gap(to_P));
     fans.push_back(f);

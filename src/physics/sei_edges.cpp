@@ -3,8 +3,9 @@
 // radial rule or by subdivision in rectangles.
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
-#include "bubbledem/physics/forces.hpp"
+#include "physics/forces.hpp"
 #include "bubbledem/physics/squeeze_film.hpp"
 #include "physics/sei_integrator.hpp"
 #include "physics/sei_patches.hpp"
@@ -36,9 +37,9 @@ EdgeWindow edge_window(const Vector3d& o, const Vector3d& a, const Vector3d& ev,
   w.f_dir = std::atan2(to_o.dot(b), to_o.dot(n1));
   double c = (q * q + r_e * r_e - reach * reach) / (2 * r_e * q);
   if (c > 1 || w.t1 <= w.t0) return w;
-  double psi = c <= -1 ? forces::kPi : std::acos(c);
+  double psi = c <= -1 ? std::numbers::pi : std::acos(c);
   w.f0 = phi, w.f1 = 0;  // the hull of [f_dir - psi, f_dir + psi] (mod 2 pi) within [0, phi]
-  for (double shift : {-2 * forces::kPi, 0.0, 2 * forces::kPi}) {
+  for (double shift : {-2 * std::numbers::pi, 0.0, 2 * std::numbers::pi}) {
     double lo = std::max(0.0, w.f_dir + shift - psi), hi = std::min(phi, w.f_dir + shift + psi);
     if (hi > lo) w.f0 = std::min(w.f0, lo), w.f1 = std::max(w.f1, hi);
   }

@@ -4,15 +4,14 @@
 
 #include <algorithm>
 #include <vector>
+#include <numbers>
 
-#include "bubbledem/physics/forces.hpp"
-#include "bubbledem/physics/radial_rule.hpp"
+#include "physics/forces.hpp"
+#include "physics/radial_rule.hpp"
 #include "bubbledem/physics/squeeze_film.hpp"
 #include "physics/sei_patches.hpp"
 
 namespace bubbledem::sei {
-
-using forces::kPi;
 
 Integrator::Integrator(const SeiLaws& laws, const Eigen::Matrix3d& R, const Vector3d& x,
                        double R_b, double h_min, const SeiSettings& s)
@@ -89,10 +88,10 @@ SeiResult Integrator::finish() {
   // van der Waals and hydrophobic pressures are -A/(6 pi h^3) and -K/(6 pi h^3); their sum
   // and the lubrication weight get a paraboloidal gap's tail beyond h_cube (sei.hpp).
   double tail = h0_ / h_cube_, restore = 1 / (1 - tail * tail);
-  if (laws_.van_der_waals) out_.force[0] = (-restore * laws_.A_J / (6 * kPi)) * s3_;
+  if (laws_.van_der_waals) out_.force[0] = (-restore * laws_.A_J / (6 * std::numbers::pi)) * s3_;
   out_.double_layer_terms = {sEc_, sEs_};
   out_.force[1] = sEc_ + sEs_;
-  if (laws_.hydrophobic) out_.force[2] = (-restore * laws_.K_J / (6 * kPi)) * s3_;
+  if (laws_.hydrophobic) out_.force[2] = (-restore * laws_.K_J / (6 * std::numbers::pi)) * s3_;
   Vector3d total = out_.force[0] + out_.force[1] + out_.force[2];
   out_.torque = -x_.cross(total);  // every element force passes through the bubble centre
   if (h_film_ > 0) {

@@ -10,8 +10,8 @@
 #include <cmath>
 #include <vector>
 
-#include "bubbledem/physics/plate_laws.hpp"
-#include "bubbledem/physics/radial_rule.hpp"
+#include "physics/plate_laws.hpp"
+#include "physics/radial_rule.hpp"
 #include "bubbledem/physics/sei.hpp"
 #include "bubbledem/physics/squeeze_film.hpp"
 #include "bubbledem/physics/surface_geometry.hpp"

@@ -5,8 +5,8 @@
 #include <cmath>
 #include <numbers>
 
-#include "bubbledem/physics/forces.hpp"
-#include "bubbledem/physics/gauss_legendre.hpp"
+#include "physics/forces.hpp"
+#include "physics/gauss_legendre.hpp"
 
 namespace bubbledem {
 namespace {

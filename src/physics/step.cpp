@@ -8,8 +8,8 @@
 #include <sstream>
 
 #include "bubbledem/error.hpp"
-#include "bubbledem/physics/forces.hpp"
-#include "bubbledem/physics/step_control.hpp"
+#include "physics/forces.hpp"
+#include "physics/step_control.hpp"
 
 namespace bubbledem {
 namespace {

@@ -1,4 +1,4 @@
-#include "bubbledem/physics/step_control.hpp"
+#include "physics/step_control.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <Eigen/Geometry>
 
-#include "bubbledem/physics/plate_laws.hpp"
+#include "physics/plate_laws.hpp"
 #include "bubbledem/physics/squeeze_film.hpp"
 
 namespace bubbledem {

@@ -3,7 +3,7 @@
 #include <cmath>
 
 #include "bubbledem/physics/force_model.hpp"
-#include "bubbledem/physics/forces.hpp"
+#include "physics/forces.hpp"
 
 using namespace bubbledem;
 using Catch::Detail::Approx;

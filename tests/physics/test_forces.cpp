@@ -5,7 +5,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "bubbledem/physics/forces.hpp"
+#include "physics/forces.hpp"
 
 using namespace bubbledem::forces;
 using Catch::Detail::Approx;

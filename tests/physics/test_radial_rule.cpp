@@ -8,7 +8,7 @@
 #include <functional>
 #include <numbers>
 
-#include "bubbledem/physics/radial_rule.hpp"
+#include "physics/radial_rule.hpp"
 
 using namespace bubbledem;
 using Eigen::Vector3d;

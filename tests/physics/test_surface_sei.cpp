@@ -1,5 +1,5 @@
 // Surface element integration against Derjaguin's closed forms (issue 6, items 2 and 4):
-// the plate-plate laws, and a finely tessellated sphere reproducing MODEL.md's forces 5-7
+// the plate-plate laws, and a finely tessellated sphere reproducing docs/model.md's forces 5-7
 // and the lubrication radius R* within 2 % from 1 nm to 1 um.
 #include <catch2/catch.hpp>
 #include <Eigen/Geometry>
@@ -7,8 +7,8 @@
 #include <cmath>
 #include <numbers>
 
-#include "bubbledem/physics/forces.hpp"
-#include "bubbledem/physics/plate_laws.hpp"
+#include "physics/forces.hpp"
+#include "physics/plate_laws.hpp"
 #include "bubbledem/physics/sei.hpp"
 #include "bubbledem/physics/squeeze_film.hpp"
 #include "physics/reynolds_reference.hpp"
@@ -81,7 +81,7 @@ SeiLaws table2_laws() {
 Eigen::Vector3d centre_at_gap(double h) { return {0, 0, R_b + R + h}; }
 }  // namespace
 
-TEST_CASE("plate laws: P = -dE/dh, and Derjaguin 2 pi R* E(h) is MODEL.md's forces 5-7",
+TEST_CASE("plate laws: P = -dE/dh, and Derjaguin 2 pi R* E(h) is docs/model.md's forces 5-7",
           "[surface]") {
   for (double h : kGaps) {
     INFO("h = " << h);

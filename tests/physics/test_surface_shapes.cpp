@@ -9,7 +9,7 @@
 
 #include "bubbledem/config.hpp"
 #include "bubbledem/run/trajectory.hpp"
-#include "bubbledem/physics/forces.hpp"
+#include "physics/forces.hpp"
 #include "bubbledem/physics/gap.hpp"
 #include "bubbledem/physics/sei.hpp"
 #include "physics/sei_fixtures.hpp"

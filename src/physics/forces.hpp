@@ -6,7 +6,6 @@
 
 namespace bubbledem::forces {
 
-constexpr double kPi = std::numbers::pi;  // TEMPORARY until sei/radial_rule use std::numbers::pi
 constexpr double kVacuumPermittivity_F_m = 8.854e-12;
 
 // [1] F_G = -(4/3) pi R^3 rho_p g, along z (the paper's eq. 1 lacks the pi).
