@@ -73,6 +73,6 @@ add_dependencies(bubbledem_tests bubbledem)
 catch_discover_tests(bubbledem_tests)
 # The source tree's layers and file sizes (tools/check_layers.py).
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
-add_test(NAME "layout: every include goes down the layers, no file over 400 lines"
+add_test(NAME "layout: includes go down the layers; no file over 400 lines, no function over 60"
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_layers.py
                  ${CMAKE_CURRENT_SOURCE_DIR})

@@ -5,8 +5,9 @@ Each layer may include only itself and the layers below it:
   base < model < geometry < physics < io < run < study < render < app
 (render reads run directories and draws: above io and run). A header
 under include/bubbledem/ must include only public headers (bubbledem/...), so that a user of
-the library needs no src/ path. Also: no source file over 400 lines, apart from the ones
-listed in LONG_FILES with the reason.
+the library needs no src/ path. Also: no source file over 400 lines and no function over 60
+(a function is counted from its first line at column 0 to its closing brace at column 0),
+apart from the tables listed in TABLES.
 
   tools/check_layers.py [REPO_DIR]      exit 0 when clean; lists every violation otherwise
 """
@@ -18,7 +19,32 @@ ORDER = ["base", "model", "geometry", "physics", "io", "run", "study", "render",
 # Public headers at include/bubbledem/ itself belong to these layers.
 TOP = {"error.hpp": "base", "config.hpp": "model", "params.hpp": "model", "shape.hpp": "geometry"}
 MAX_LINES = 400
-LONG_FILES = {}  # path -> why it may be longer
+MAX_FUNCTION_LINES = 60
+# (path, first line of the function) -> why it may be longer: tables, one entry per line.
+TABLES = {
+    ("src/model/registry.cpp", "std::vector<Key> build() {"): "the table of config keys",
+    ("src/render/bitmap_font.cpp", "const std::map<char, Glyph>& glyphs() {"): "the glyph table",
+}
+DEFINITION = re.compile(r"^(?!namespace\b|struct\b|class\b|enum\b|union\b|extern\b|}|#)\S.*\{\s*$")
+
+
+def long_functions(rel, text):
+    """Functions defined at column 0 whose body runs past MAX_FUNCTION_LINES."""
+    lines = text.split("\n")
+    out, i = [], 0
+    while i < len(lines):
+        line = lines[i]
+        head = " ".join(lines[max(0, i - 3):i + 1])
+        if DEFINITION.match(line) and "(" in head and "=" not in line.split("(")[0]:
+            j = i + 1
+            while j < len(lines) and not lines[j].startswith("}"):
+                j += 1
+            n = j - i + 1
+            if n > MAX_FUNCTION_LINES and (rel, line.strip()) not in TABLES:
+                out.append(f"{rel}:{i + 1}: a function of {n} lines (more than {MAX_FUNCTION_LINES})")
+            i = j
+        i += 1
+    return out
 
 INCLUDE = re.compile(r'^\s*#\s*include\s+"([^"]+)"', re.M)
 
@@ -54,8 +80,9 @@ def main():
                     problems.append(f"{rel}: not in a known layer ({', '.join(ORDER)})")
                     continue
                 lines = text.count("\n")
-                if lines > MAX_LINES and rel not in LONG_FILES:
+                if lines > MAX_LINES:
                     problems.append(f"{rel}: {lines} lines (more than {MAX_LINES})")
+                problems += long_functions(rel, text)
                 for inc in INCLUDE.findall(text):
                     if top == "include" and not inc.startswith("bubbledem/"):
                         problems.append(f"{rel}: public header includes the internal \"{inc}\"")

@@ -1,6 +1,6 @@
 #pragma once
 // Gauss-Legendre rules on [-1, 1]: Gauss<n>::x (nodes) and Gauss<n>::w (weights), n = 4 and 8
-// (the radial rules, radial_rule.cpp, and the analytic sphere's squeeze film).
+// (the radial rules, radial_*.cpp, and the analytic sphere's squeeze film).
 #include <array>
 
 namespace bubbledem {
