@@ -81,7 +81,8 @@ void add_film_forces(Builder& b, const Params& p, const Derived& d, double h) {
   b.normal_at_contact(Force::van_der_waals, vdw);
   b.normal_at_contact(Force::double_layer, edl);
   b.normal_at_contact(Force::hydrophobic, hyd);
-  // |dF/dh|: 2F/h for the inverse-square laws, about kappa F for the double layer.
+  // |dF/dh|: 2F/h for the inverse-square laws (exact); 2 kappa F for the double layer, whose
+  // |dF/dh| is about kappa F (a margin of 2).
   if (h > p.surface_force_cutoff_m)
     b.a.surface_stiffness_N_m = (p.on(Force::van_der_waals) ? 2 * std::abs(vdw) / h : 0) +
                                 (p.on(Force::hydrophobic) ? 2 * std::abs(hyd) / h : 0) +
