@@ -3,8 +3,13 @@
 #include <fmt/format.h>
 
 #include <cstdio>
+#include <map>
 #include <memory>
 #include <numbers>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "app/commands.hpp"
 #include "app/run_options.hpp"
@@ -70,14 +75,26 @@ std::vector<Found> search(const Params& base, const Shape& shape, const std::vec
   return found;
 }
 
-nlohmann::json mean_and_std(const std::vector<nlohmann::json>& records, bool want_std) {
+// The quantities averaged over the postures, by their keys in critical.json (empty: tau_c of
+// a run that never reached E).
+std::vector<std::pair<std::string, std::optional<double>>> averaged(const study::CaseRecord& r) {
+  return {{"critical_offset_um", r.critical_offset_um},
+          {"critical_angle_deg", r.critical_angle_deg},
+          {"capture_probability", r.capture_probability},
+          {"capture_probability_outer", r.capture_probability_outer},
+          {"critical_induction_time_ms", r.critical_induction_time_ms},
+          {"verrelli_induction_time_ms", r.verrelli_induction_time_ms}};
+}
+
+nlohmann::json mean_and_std(const std::vector<study::CaseRecord>& records, bool want_std) {
+  std::map<std::string, std::vector<double>> values;
+  for (const auto& r : records)
+    for (const auto& [key, x] : averaged(r)) {
+      std::vector<double>& v = values[key];
+      if (x) v.push_back(*x);
+    }
   nlohmann::json out;
-  for (const char* key : {"critical_offset_um", "critical_angle_deg", "capture_probability",
-                          "capture_probability_outer", "critical_induction_time_ms",
-                          "verrelli_induction_time_ms"}) {
-    std::vector<double> v;
-    for (const auto& r : records)
-      if (r[key].is_number()) v.push_back(r[key].get<double>());
+  for (const auto& [key, v] : values) {
     study::Stat s = study::stat_of(v);
     out[key] = want_std ? s.std : s.mean;
   }
@@ -86,27 +103,27 @@ nlohmann::json mean_and_std(const std::vector<nlohmann::json>& records, bool wan
 
 nlohmann::json critical_json(const Params& p, const Shape& shape, const std::vector<Found>& found) {
   nlohmann::json j, per = nlohmann::json::array();
-  std::vector<nlohmann::json> records;
+  std::vector<study::CaseRecord> records;
   long trajectories = 0;
   for (const auto& f : found) {
-    nlohmann::json r = study::critical_record(f.result);
+    records.push_back(study::critical_record(f.result));
+    nlohmann::json r = study::to_json(records.back());
     if (!shape.is_sphere) {
       r["posture"] = f.posture;
       r["posture_down_axis"] = geometry::down_axis(geometry::default_postures().at(f.posture));
     }
     trajectories += f.result.trajectories;
-    records.push_back(r);
     per.push_back(r);
   }
   if (found.size() == 1) {
-    j = records[0];
+    j = per[0];
   } else {
     j = mean_and_std(records, false);
     j["std"] = mean_and_std(records, true);
     j["per_posture"] = per;
     j["trajectories"] = trajectories;
     int non_monotonic = 0;
-    for (const auto& r : records) non_monotonic += r["monotonic"] == false;
+    for (const auto& r : records) non_monotonic += r.monotonic == false;
     j["non_monotonic_postures"] = non_monotonic;
   }
   j["shape"] = shape.name;

@@ -1,19 +1,24 @@
+// The records built from the search's and the runs' results, in display units.
 #include "bubbledem/study/records.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <tuple>
 
 namespace bubbledem::study {
 namespace {
 
 constexpr double kRadToDeg = 180 / std::numbers::pi;
 
-nlohmann::json ms_or_null(const std::optional<Sample>& s) {
-  return s ? nlohmann::json(s->t_s * 1e3) : nlohmann::json(nullptr);
+std::optional<double> ms_of(const std::optional<Sample>& s) {
+  return s ? std::optional<double>(s->t_s * 1e3) : std::nullopt;
 }
-nlohmann::json speed_or_null(const std::optional<Sample>& s) {
-  return s ? nlohmann::json(s->speed() * 1e3) : nlohmann::json(nullptr);
+std::optional<double> ms_of(const std::optional<double>& t_s) {
+  return t_s ? std::optional<double>(*t_s * 1e3) : std::nullopt;
+}
+std::optional<double> speed_of(const std::optional<Sample>& s) {
+  return s ? std::optional<double>(s->speed() * 1e3) : std::nullopt;
 }
 
 // docs/model.md section 5: stages 1..5 begin at A, B, C, D, E; count those whose start was seen.
@@ -23,25 +28,26 @@ int stages_seen(const Events& e) {
 
 // How far the particle turned between film rupture and a stable TPCL (docs/model.md section 4:
 // an edge or vertex that attaches first exerts a torque).
-nlohmann::json rotation_D_to_E_deg(const Events& e) {
-  if (!e.D || !e.E) return nullptr;
+std::optional<double> rotation_D_to_E_deg(const Events& e) {
+  if (!e.D || !e.E) return std::nullopt;
   return e.D->q.angularDistance(e.E->q) * kRadToDeg;
 }
 
 // Stage durations (ms): A-B, B-C, C-D, D-E, E-end.
-nlohmann::json stage_durations_ms(const Events& e) {
-  auto t = [](const std::optional<Sample>& s) { return s ? std::optional<double>(s->t_s) : std::nullopt; };
+std::array<std::optional<double>, 5> stage_durations_ms(const Events& e) {
+  auto t = [](const std::optional<Sample>& s) {
+    return s ? std::optional<double>(s->t_s) : std::nullopt;
+  };
   const std::optional<double> bounds[] = {0.0, t(e.B), t(e.C), t(e.D), t(e.E), t(e.end)};
-  nlohmann::json out = nlohmann::json::array();
+  std::array<std::optional<double>, 5> out;
   for (int i = 0; i < 5; ++i)
-    out.push_back(bounds[i] && bounds[i + 1] ? nlohmann::json((*bounds[i + 1] - *bounds[i]) * 1e3)
-                                             : nlohmann::json(nullptr));
+    if (bounds[i] && bounds[i + 1]) out[i] = (*bounds[i + 1] - *bounds[i]) * 1e3;
   return out;
 }
 
 // Speeds at D, at each local extremum of the (sampled) speed between D and E, and at E.
-nlohmann::json speed_extrema_D_to_E(const TrajectoryResult& r) {
-  nlohmann::json out = nlohmann::json::array();
+std::vector<double> speed_extrema_D_to_E(const TrajectoryResult& r) {
+  std::vector<double> out;
   const Events& e = r.events;
   if (!e.D || !e.E) return out;
   std::vector<double> v;
@@ -66,82 +72,63 @@ std::pair<double, double> max_speed_after_C(const TrajectoryResult& r) {
   return {best * 1e3, angle};
 }
 
-nlohmann::json event_fields(const TrajectoryResult& r) {
+EventRecord event_record(const TrajectoryResult& r) {
   const Events& e = r.events;
-  return {{"terminal_velocity_mm_s", r.terminal_velocity_m_s * 1e3},
-          {"speed_at_collision_mm_s", speed_or_null(e.C)},
-          {"speed_at_D_mm_s", speed_or_null(e.D)},
-          {"speed_at_E_mm_s", speed_or_null(e.E)},
-          {"t_B_ms", ms_or_null(e.B)},
-          {"t_C_ms", ms_or_null(e.C)},
-          {"t_D_ms", ms_or_null(e.D)},
-          {"t_E_ms", ms_or_null(e.E)},
-          {"stages_seen", stages_seen(e)},
-          {"rotation_D_to_E_deg", rotation_D_to_E_deg(e)}};
+  EventRecord out;
+  out.terminal_velocity_mm_s = r.terminal_velocity_m_s * 1e3;
+  out.speed_at_collision_mm_s = speed_of(e.C);
+  out.speed_at_D_mm_s = speed_of(e.D);
+  out.speed_at_E_mm_s = speed_of(e.E);
+  out.t_B_ms = ms_of(e.B);
+  out.t_C_ms = ms_of(e.C);
+  out.t_D_ms = ms_of(e.D);
+  out.t_E_ms = ms_of(e.E);
+  out.stages_seen = stages_seen(e);
+  out.rotation_D_to_E_deg = rotation_D_to_E_deg(e);
+  return out;
 }
 
-nlohmann::json ms_or_null(const std::optional<double>& t_s) {
-  return t_s ? nlohmann::json(*t_s * 1e3) : nlohmann::json(nullptr);
-}
-
-// Every boundary between captured and not captured offsets, inner to outer.
-void transition_fields(nlohmann::json& j, const CriticalResult& c) {
-  nlohmann::json offsets = nlohmann::json::array(), all = nlohmann::json::array();
-  for (const auto& t : c.transitions) {
-    offsets.push_back(t.offset_m * 1e6);
-    all.push_back({{"offset_um", t.offset_m * 1e6},
-                   {"bracket_um", {t.bracket_lo_m * 1e6, t.bracket_hi_m * 1e6}},
-                   {"capture", t.capture_ends ? "ends" : "begins"},
-                   {"collision_angle_deg", t.angle_deg},
-                   {"induction_time_ms", ms_or_null(t.induction_time_s)}});
-  }
-  j["transitions_um"] = offsets;
-  j["transitions"] = all;
-  j["monotonic"] = c.monotonic ? nlohmann::json(*c.monotonic) : nlohmann::json(nullptr);
-  j["scan_step_um"] = c.scan_step_m * 1e6;
+TransitionRecord transition_record(const CaptureTransition& t) {
+  return {t.offset_m * 1e6, t.bracket_lo_m * 1e6, t.bracket_hi_m * 1e6, t.capture_ends,
+          t.angle_deg, ms_of(t.induction_time_s)};
 }
 
 }  // namespace
 
-nlohmann::json critical_record(const CriticalResult& c) {
-  nlohmann::json j = event_fields(c.at_critical);
-  j["critical_offset_um"] = c.offset_m * 1e6;
-  j["bracket_um"] = {c.bracket_lo_m * 1e6, c.bracket_hi_m * 1e6};
-  j["outcome"] = c.outcome == CriticalOutcome::bracketed        ? "bracketed"
-                 : c.outcome == CriticalOutcome::never_captured ? "never_captured"
-                                                                : "always_captured";
-  j["critical_angle_deg"] = c.angle_deg;
-  j["capture_probability"] = c.capture_probability;
-  j["capture_probability_outer"] = c.capture_probability_outer;
-  j["critical_induction_time_ms"] = ms_or_null(c.induction_time_s);
-  j["verrelli_induction_time_ms"] = c.verrelli_time_s * 1e3;
-  transition_fields(j, c);
-  j["trajectories"] = c.trajectories;
-  j["steps"] = c.steps;
-  return j;
+CaseRecord critical_record(const CriticalResult& c) {
+  CaseRecord r;
+  r.events = event_record(c.at_critical);
+  r.outcome = c.outcome;
+  r.critical_offset_um = c.offset_m * 1e6;
+  r.bracket_lo_um = c.bracket_lo_m * 1e6;
+  r.bracket_hi_um = c.bracket_hi_m * 1e6;
+  r.critical_angle_deg = c.angle_deg;
+  r.capture_probability = c.capture_probability;
+  r.capture_probability_outer = c.capture_probability_outer;
+  r.critical_induction_time_ms = ms_of(c.induction_time_s);
+  r.verrelli_induction_time_ms = c.verrelli_time_s * 1e3;
+  for (const auto& t : c.transitions) r.transitions.push_back(transition_record(t));
+  r.monotonic = c.monotonic;
+  r.scan_step_um = c.scan_step_m * 1e6;
+  r.trajectories = c.trajectories;
+  r.steps = c.steps;
+  return r;
 }
 
-nlohmann::json collision_record(const OffsetForAngle& f, const TrajectoryResult& r) {
-  nlohmann::json j = event_fields(r);
-  auto [vmax, vmax_angle] = max_speed_after_C(r);
-  j["x0_um"] = f.x0_m * 1e6;
-  j["collision_angle_deg"] = r.collision_angle_deg() ? nlohmann::json(*r.collision_angle_deg())
-                                                     : nlohmann::json(nullptr);
-  j["captured"] = r.captured;
-  j["end_reason"] = r.end_reason;
-  j["induction_time_ms"] =
-      r.induction_time_s() ? nlohmann::json(*r.induction_time_s() * 1e3) : nlohmann::json(nullptr);
-  j["max_speed_after_C_mm_s"] = vmax;
-  j["max_speed_polar_angle_deg"] = vmax_angle;
-  j["speed_extrema_D_to_E_mm_s"] = speed_extrema_D_to_E(r);
-  j["stage_durations_ms"] = stage_durations_ms(r.events);
-  j["trajectories"] = f.trajectories + 1;
-  j["steps"] = r.steps;
-  return j;
-}
-
-nlohmann::json round_trip(const nlohmann::json& record) {
-  return nlohmann::json::parse(record.dump());
+CollisionRecord collision_record(const OffsetForAngle& f, const TrajectoryResult& r) {
+  CollisionRecord out;
+  out.events = event_record(r);
+  out.x0_um = f.x0_m * 1e6;
+  out.collision_angle_deg = r.collision_angle_deg();
+  out.captured = r.captured;
+  out.end_reason = r.end_reason;
+  out.induction_time_ms = ms_of(r.induction_time_s());
+  std::tie(out.max_speed_after_C_mm_s, out.max_speed_polar_angle_deg) = max_speed_after_C(r);
+  out.speed_extrema_D_to_E_mm_s = speed_extrema_D_to_E(r);
+  out.stage_durations_ms = stage_durations_ms(r.events);
+  out.trajectories = f.trajectories + 1;
+  out.steps = r.steps;
+  return out;
 }
 
 }  // namespace bubbledem::study

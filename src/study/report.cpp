@@ -77,9 +77,9 @@ std::string compared_values(const Study& s) {
 }
 
 std::string header(const Study& s, const std::vector<Case>& cases,
-                   const std::vector<nlohmann::json>& records) {
+                   const std::vector<CaseRecord>& records) {
   long traj = 0, steps = 0;
-  for (const auto& r : records) traj += r["trajectories"].get<long>(), steps += r["steps"].get<long>();
+  for (const auto& r : records) traj += r.trajectories, steps += r.steps;
   return fmt::format(
       "# Study report: {}\n\n"
       "Study file `{}`, hash `{}`: {} cases (critical-offset searches), {} trajectories, {} "
@@ -122,9 +122,9 @@ std::string results_table(const Study& s, const std::vector<Group>& groups) {
   return t + "\n";
 }
 
-std::string velocity_section(const std::vector<nlohmann::json>& records) {
+std::string velocity_section(const std::vector<CaseRecord>& records) {
   Table t;
-  Opt v = records.empty() ? std::nullopt : Opt(records[0]["terminal_velocity_mm_s"].get<double>());
+  Opt v = records.empty() ? std::nullopt : Opt(records[0].events.terminal_velocity_mm_s);
   t.row("terminal velocity (mm/s)", paper::kTerminalVelocity_mm_s, v);
   return "## Terminal velocity\n\n" + t.text +
          "\nStokes' law gives 12.52 mm/s for the sphere (MODEL.md section 9, item 9); every shape "
@@ -132,8 +132,8 @@ std::string velocity_section(const std::vector<nlohmann::json>& records) {
          "velocity.\n\n";
 }
 
-void theta_rows(Table& t, const Lookup& L, const std::string& what, const std::array<double, 3>& paper,
-                const Get& f, bool sphere_minus_irregular) {
+void theta_rows(Table& t, const Lookup& L, const std::string& what,
+                const std::array<double, 3>& paper, const Get& f, bool sphere_minus_irregular) {
   for (size_t i = 0; i < 3; ++i) {
     double th = paper::kTheta_deg[i];
     Opt d = sphere_minus_irregular ? minus(L.get("sphere", th, f), L.irregular_mean(th, f))
@@ -145,7 +145,8 @@ void theta_rows(Table& t, const Lookup& L, const std::string& what, const std::a
 void drop_rows(Table& t, const Lookup& L, const std::string& what, double sphere,
                const std::array<double, 6>& irregular, const Get& f) {
   t.row(what + ", sphere", sphere, L.drop("sphere", f));
-  for (size_t i = 0; i < 6; ++i) t.row(what + ", " + paper::kIrregular[i], irregular[i], L.drop(paper::kIrregular[i], f));
+  for (size_t i = 0; i < 6; ++i)
+    t.row(what + ", " + paper::kIrregular[i], irregular[i], L.drop(paper::kIrregular[i], f));
 }
 
 std::string angle_section(const Lookup& L) {
@@ -190,12 +191,13 @@ std::string probability_section(const Lookup& L) {
 }
 
 // How long D-E lasts in our runs, and how fast the particle still is at E.
-std::string film_to_tpcl_note(const std::vector<nlohmann::json>& records) {
+std::string film_to_tpcl_note(const std::vector<CaseRecord>& records) {
   std::vector<double> de, vE;
-  for (const auto& r : records)
-    if (r["t_D_ms"].is_number() && r["t_E_ms"].is_number())
-      de.push_back(r["t_E_ms"].get<double>() - r["t_D_ms"].get<double>()),
-          vE.push_back(r["speed_at_E_mm_s"].get<double>());
+  for (const auto& r : records) {
+    const EventRecord& e = r.events;
+    if (e.t_D_ms && e.t_E_ms && e.speed_at_E_mm_s)
+      de.push_back(*e.t_E_ms - *e.t_D_ms), vE.push_back(*e.speed_at_E_mm_s);
+  }
   if (de.empty()) return "";
   Stat a = stat_of(de), b = stat_of(vE);
   return fmt::format("In our critical trajectories E follows D after {:.2f} ± {:.2f} ms, with "
@@ -205,7 +207,7 @@ std::string film_to_tpcl_note(const std::vector<nlohmann::json>& records) {
                      a.mean, a.std, b.mean, b.std);
 }
 
-std::string induction_section(const Lookup& L, const std::vector<nlohmann::json>& records) {
+std::string induction_section(const Lookup& L, const std::vector<CaseRecord>& records) {
   Table t;
   t.row("τ_c of the sphere at 55.4° (ms)", paper::kTauSphere_55, L.get("sphere", 55.4, kTau), 1);
   t.row("τ_c of irregular-a at 55.4° (ms)", paper::kTauA_55, L.get("irregular-a", 55.4, kTau), 1);
@@ -217,8 +219,9 @@ std::string induction_section(const Lookup& L, const std::vector<nlohmann::json>
          "is in the results table above.\n\n" + film_to_tpcl_note(records);
 }
 
-const nlohmann::json* collision_record_for(const Study& s, const std::vector<nlohmann::json>& runs,
-                                           const paper::Figure7& f) {
+const CollisionRecord* collision_record_for(const Study& s,
+                                            const std::vector<CollisionRecord>& runs,
+                                            const paper::Figure7& f) {
   for (size_t i = 0; i < s.collision_runs.size(); ++i) {
     const CollisionRun& r = s.collision_runs[i];
     if (r.shape == f.shape && std::abs(r.theta_deg - 55.4) < 1e-9 &&
@@ -228,83 +231,88 @@ const nlohmann::json* collision_record_for(const Study& s, const std::vector<nlo
   return nullptr;
 }
 
-Opt num(const nlohmann::json& j, const char* key) {
-  return j.contains(key) && j[key].is_number() ? Opt(j[key].get<double>()) : std::nullopt;
-}
-
-std::string sequence(const nlohmann::json& v) {
+std::string sequence(const std::vector<double>& v) {
   std::string out;
-  for (const auto& x : v) out += (out.empty() ? "" : " → ") + fmt::format("{:.2f}", x.get<double>());
+  for (double x : v) out += (out.empty() ? "" : " → ") + fmt::format("{:.2f}", x);
   return out.empty() ? "n/a" : out;
 }
 
-std::string figure7_run(const paper::Figure7& f, const nlohmann::json& r, bool with_sequence) {
+std::string figure7_run(const paper::Figure7& f, const CollisionRecord& r, bool with_sequence) {
   Table t;
-  t.row("collision angle φ (°)", f.phi_deg, num(r, "collision_angle_deg"));
-  t.row("speed at C (mm/s)", f.speed_C, num(r, "speed_at_collision_mm_s"));
-  t.row("speed at D (mm/s)", f.speed_D, num(r, "speed_at_D_mm_s"));
-  t.row("speed at E (mm/s)", f.speed_E, num(r, "speed_at_E_mm_s"));
-  t.row("largest speed after C (mm/s)", f.max_speed, num(r, "max_speed_after_C_mm_s"));
-  t.row("C–E (ms)", f.C_to_E_ms, num(r, "induction_time_ms"), 1);
+  t.row("collision angle φ (°)", f.phi_deg, r.collision_angle_deg);
+  t.row("speed at C (mm/s)", f.speed_C, r.events.speed_at_collision_mm_s);
+  t.row("speed at D (mm/s)", f.speed_D, r.events.speed_at_D_mm_s);
+  t.row("speed at E (mm/s)", f.speed_E, r.events.speed_at_E_mm_s);
+  t.row("largest speed after C (mm/s)", f.max_speed, r.max_speed_after_C_mm_s);
+  t.row("C–E (ms)", f.C_to_E_ms, r.induction_time_ms, 1);
   std::string text = fmt::format(
       "### {} at θ = 55.4°, φ = {}°\n\nx₀ = {:.3f} µm ({} trajectories to find it): {} ({}).\n\n",
-      f.shape, f.phi_deg, r["x0_um"].get<double>(), r["trajectories"].get<int>(),
-      r["captured"].get<bool>() ? "captured" : "not captured", r["end_reason"].get<std::string>());
+      f.shape, f.phi_deg, r.x0_um, r.trajectories, r.captured ? "captured" : "not captured",
+      r.end_reason);
   text += t.text;
   text += fmt::format("\nOur largest speed after C is at a polar angle of {:.1f}° (the paper: near "
                       "the equator). Stage durations (ms), stages 1–5: ",
-                      r["max_speed_polar_angle_deg"].get<double>());
-  const auto& st = r["stage_durations_ms"];
-  for (size_t i = 0; i < st.size(); ++i)
-    text += (i ? ", " : "") + (st[i].is_null() ? std::string("n/a") : fmt::format("{:.2f}", st[i].get<double>()));
+                      r.max_speed_polar_angle_deg);
+  for (size_t i = 0; i < r.stage_durations_ms.size(); ++i) {
+    const auto& d = r.stage_durations_ms[i];
+    text += (i ? ", " : "") + (d ? fmt::format("{:.2f}", *d) : std::string("n/a"));
+  }
   text += ".\n";
   if (with_sequence)
     text += fmt::format("\nSpeed extrema between D and E (mm/s): paper 12.93 → {} ; ours {}.\n",
-                        sequence(nlohmann::json(paper::kFig7E_DtoE)),
-                        sequence(r["speed_extrema_D_to_E_mm_s"]));
-  if (!r["captured"].get<bool>())
+                        sequence({paper::kFig7E_DtoE.begin(), paper::kFig7E_DtoE.end()}),
+                        sequence(r.speed_extrema_D_to_E_mm_s));
+  if (!r.captured)
     text += "\nIn our model this collision angle lies beyond the critical one, so the film does "
             "not rupture: there is no D or E, and the paper's stages 4–5 cannot be compared.\n";
   return text + "\n";
 }
 
-// Our own critical trajectory for a Figure 7 shape (first posture), for comparison.
-std::string critical_analogue(const Study& s, const std::vector<Case>& cases,
-                              const std::vector<nlohmann::json>& records, const paper::Figure7& f) {
+// The case of a Figure 7 shape at θ = 55.4°, its first posture (and the first value of every
+// further axis); nullptr if the study has none.
+const Case* analogue_case(const Study& s, const std::vector<Case>& cases, const paper::Figure7& f) {
+  size_t posture = s.axis_index("posture");
   for (const auto& c : cases) {
-    if (c.labels[0] != f.shape || std::abs(c.params.contact_angle_rad * 180 / std::numbers::pi - 55.4) > 1e-9)
+    if (c.labels[0] != f.shape ||
+        std::abs(c.params.contact_angle_rad * 180 / std::numbers::pi - 55.4) > 1e-9)
       continue;
-    size_t posture = s.axis_index("posture");
     bool first_posture = posture >= s.axes.size() || c.labels[posture].empty() ||
                          c.labels[posture] == s.axes[posture].labels.front();
-    if (!first_posture || !s.at_first_values(c.labels)) continue;
-    const nlohmann::json& r = records[c.index];
-    Table t;
-    t.row("collision angle φ (°): paper's run vs our φ_c", f.phi_deg, num(r, "critical_angle_deg"));
-    t.row("speed at C (mm/s)", f.speed_C, num(r, "speed_at_collision_mm_s"));
-    t.row("speed at D (mm/s)", f.speed_D, num(r, "speed_at_D_mm_s"));
-    t.row("speed at E (mm/s)", f.speed_E, num(r, "speed_at_E_mm_s"));
-    t.row("C–E (ms)", f.C_to_E_ms, num(r, "critical_induction_time_ms"), 1);
-    Opt tC = num(r, "t_C_ms"), tD = num(r, "t_D_ms"), tE = num(r, "t_E_ms");
-    return fmt::format("Our nearest captured run is the critical trajectory of case `{}` (φ_c = {:.2f}°); "
-                       "its C–D {} ms and D–E {} ms:\n\n{}\n",
-                       c.id, r["critical_angle_deg"].get<double>(), cell(minus(tD, tC), 1),
-                       cell(minus(tE, tD), 2), t.text);
+    if (first_posture && s.at_first_values(c.labels)) return &c;
   }
-  return "";
+  return nullptr;
+}
+
+// Our own critical trajectory for a Figure 7 shape (first posture), for comparison.
+std::string critical_analogue(const Study& s, const std::vector<Case>& cases,
+                              const std::vector<CaseRecord>& records, const paper::Figure7& f) {
+  const Case* c = analogue_case(s, cases, f);
+  if (!c) return "";
+  const CaseRecord& r = records[c->index];
+  const EventRecord& e = r.events;
+  Table t;
+  t.row("collision angle φ (°): paper's run vs our φ_c", f.phi_deg, r.critical_angle_deg);
+  t.row("speed at C (mm/s)", f.speed_C, e.speed_at_collision_mm_s);
+  t.row("speed at D (mm/s)", f.speed_D, e.speed_at_D_mm_s);
+  t.row("speed at E (mm/s)", f.speed_E, e.speed_at_E_mm_s);
+  t.row("C–E (ms)", f.C_to_E_ms, r.critical_induction_time_ms, 1);
+  return fmt::format("Our nearest captured run is the critical trajectory of case `{}` (φ_c = {:.2f}°); "
+                     "its C–D {} ms and D–E {} ms:\n\n{}\n",
+                     c->id, r.critical_angle_deg, cell(minus(e.t_D_ms, e.t_C_ms), 1),
+                     cell(minus(e.t_E_ms, e.t_D_ms), 2), t.text);
 }
 
 std::string figure7_section(const Study& s, const std::vector<Case>& cases,
-                            const std::vector<nlohmann::json>& records,
-                            const std::vector<nlohmann::json>& runs) {
+                            const std::vector<CaseRecord>& records,
+                            const std::vector<CollisionRecord>& runs) {
   std::string text = "## Figure 7: single runs at the paper's collision angles\n\n"
                      "Found with the collision-angle finder (`simulate --collision-angle-deg`), "
                      "then run to rest, sampled every 10 µs.\n\n";
   bool any = false;
   for (const auto* f : {&paper::kFig7Sphere, &paper::kFig7E})
-    if (const nlohmann::json* r = collision_record_for(s, runs, *f)) {
+    if (const CollisionRecord* r = collision_record_for(s, runs, *f)) {
       text += figure7_run(*f, *r, f == &paper::kFig7E);
-      if (!(*r)["captured"].get<bool>()) text += critical_analogue(s, cases, records, *f);
+      if (!r->captured) text += critical_analogue(s, cases, records, *f);
       any = true;
     }
   if (!any) text += "Not in this study (add them as [[study.collision_runs]]).\n\n";
@@ -499,9 +507,9 @@ std::string figures_section(const Study& s) {
 }  // namespace
 
 std::string study_report(const Study& s, const std::vector<Case>& cases,
-                         const std::vector<nlohmann::json>& case_records,
+                         const std::vector<CaseRecord>& case_records,
                          const std::vector<Group>& groups,
-                         const std::vector<nlohmann::json>& collision_records) {
+                         const std::vector<CollisionRecord>& collision_records) {
   std::vector<Group> compared = paper_groups(s, groups);
   Lookup L{s, compared};
   return header(s, cases, case_records) + results_table(s, groups) + velocity_section(case_records) +

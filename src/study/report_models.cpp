@@ -166,7 +166,7 @@ std::string outcome_list(const Study& s, const std::vector<const Case*>& of) {
 
 // Cases whose whole offset range had one outcome (critical.hpp), per axis value.
 std::string uniform_outcomes(const Models& M, const std::vector<Case>& cases,
-                             const std::vector<nlohmann::json>& records) {
+                             const std::vector<CaseRecord>& records) {
   const Study& s = M.s;
   std::string out;
   for (const auto& m : s.axes[M.axis].labels) {
@@ -175,9 +175,8 @@ std::string uniform_outcomes(const Models& M, const std::vector<Case>& cases,
     for (size_t i = 0; i < cases.size() && i < records.size(); ++i) {
       if (cases[i].labels[M.axis] != m || !M.at(cases[i].labels, m)) continue;
       ++n;
-      std::string o = records[i].value("outcome", "bracketed");
-      if (o == "never_captured") never.push_back(&cases[i]);
-      if (o == "always_captured") always.push_back(&cases[i]);
+      if (records[i].outcome == CriticalOutcome::never_captured) never.push_back(&cases[i]);
+      if (records[i].outcome == CriticalOutcome::always_captured) always.push_back(&cases[i]);
     }
     if (!never.empty())
       out += fmt::format("- {}: {} of {} cases never captured at any offset (R_c = 0, "
@@ -215,7 +214,7 @@ const AxisSection kSections[] = {
 };
 
 std::string axis_section(const AxisSection& d, const Study& s, const std::vector<Case>& cases,
-                         const std::vector<nlohmann::json>& records, const std::vector<Group>& groups) {
+                         const std::vector<CaseRecord>& records, const std::vector<Group>& groups) {
   size_t axis = s.axis_index(d.column);
   if (axis >= s.axes.size() || s.axes[axis].labels.size() < 2) return "";
   Models M{s, groups, axis, d.name};
@@ -232,7 +231,7 @@ std::string axis_section(const AxisSection& d, const Study& s, const std::vector
 }  // namespace
 
 std::string further_axis_sections(const Study& s, const std::vector<Case>& cases,
-                                  const std::vector<nlohmann::json>& records,
+                                  const std::vector<CaseRecord>& records,
                                   const std::vector<Group>& groups) {
   std::string out;
   for (const auto& d : kSections) out += axis_section(d, s, cases, records, groups);

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include "bubbledem/error.hpp"
 #include "study/journal.hpp"
 #include "bubbledem/study/progress.hpp"
 #include "bubbledem/study/records.hpp"
@@ -26,32 +27,48 @@ struct Context {
   const Study& s;
   const RunSettings& settings;
   std::vector<Case> cases;
-  std::vector<nlohmann::json> records;  // cases, then collision runs
+  std::vector<CaseRecord> records;     // per case
+  std::vector<CollisionRecord> runs;   // per collision run
   Journal journal;
   Progress progress;
 
   Context(const Study& study, const RunSettings& rs, std::vector<Case> cs)
-      : s(study), settings(rs), cases(std::move(cs)),
-        records(cases.size() + study.collision_runs.size()),
-        journal(rs.out + "/journal.jsonl", study.hash),
-        progress(static_cast<int>(records.size()), static_cast<int>(journal.done().size()),
-                 rs.terminal) {}
+      : s(study), settings(rs), cases(std::move(cs)), records(cases.size()),
+        runs(study.collision_runs.size()), journal(rs.out + "/journal.jsonl", study.hash),
+        progress(static_cast<int>(records.size() + runs.size()),
+                 static_cast<int>(journal.done().size()), rs.terminal) {}
 
+  // Cases, then collision runs.
   std::string id(size_t i) const {
     return i < cases.size() ? cases[i].id : "collision:" + s.collision_runs[i - cases.size()].id();
   }
+  // Keeps what the journal will give back to a resumed study (the JSON round trip), so both
+  // write the same bytes.
   void finish(size_t i, const nlohmann::json& record, const std::string& what) {
-    records[i] = round_trip(record);
-    journal.append(id(i), records[i]);
+    nlohmann::json kept = round_trip(record);
+    if (i < cases.size()) records[i] = case_record_from_json(kept);
+    else runs[i - cases.size()] = collision_record_from_json(kept);
+    journal.append(id(i), kept);
     progress.case_done(what);
+  }
+  // A record from an earlier run's journal.
+  void resume(size_t i, const nlohmann::json& record) {
+    try {
+      if (i < cases.size()) records[i] = case_record_from_json(record);
+      else runs[i - cases.size()] = collision_record_from_json(record);
+    } catch (const InputError& e) {
+      throw InputError(InputSource{settings.out + "/journal.jsonl", 0, e.key()},
+                       e.message() + " in the record of " + id(i) +
+                           "; delete the journal to start the study afresh");
+    }
   }
 };
 
 void run_case(Context& ctx, const Case& c) {
   CriticalOptions opts;
-  if (c.guess_from) opts.guess_m = ctx.records[*c.guess_from]["critical_offset_um"].get<double>() * 1e-6;
+  if (c.guess_from) opts.guess_m = ctx.records[*c.guess_from].critical_offset_um * 1e-6;
   CriticalResult r = find_critical(c.params, ctx.s.shapes[c.shape], opts);
-  ctx.finish(c.index, critical_record(r),
+  ctx.finish(c.index, to_json(critical_record(r)),
              fmt::format("{}: phi_c {:.2f} deg", c.id, r.angle_deg));
 }
 
@@ -68,7 +85,7 @@ void run_collision(Context& ctx, size_t k) {
   TrajectoryResult r = run_trajectory(m, spec, nullptr, &start);
   r.wall_time_s = 0;  // output files must not depend on timing
   io::write_run(r, ctx.settings.out + "/" + collision_dir(run));
-  ctx.finish(ctx.cases.size() + k, collision_record(f, r), "collision run " + run.id());
+  ctx.finish(ctx.cases.size() + k, to_json(collision_record(f, r)), "collision run " + run.id());
 }
 
 std::vector<Task> make_tasks(Context& ctx) {
@@ -79,7 +96,7 @@ std::vector<Task> make_tasks(Context& ctx) {
   for (size_t i = 0; i < tasks.size(); ++i) {
     auto it = ctx.journal.done().find(ctx.id(i));
     if (it == ctx.journal.done().end()) continue;
-    ctx.records[i] = it->second;
+    ctx.resume(i, it->second);
     tasks[i].done = true;
   }
   return tasks;
@@ -87,12 +104,11 @@ std::vector<Task> make_tasks(Context& ctx) {
 
 void write_outputs(const Context& ctx) {
   const std::string& out = ctx.settings.out;
-  std::vector<nlohmann::json> case_records(ctx.records.begin(), ctx.records.begin() + ctx.cases.size());
-  std::vector<nlohmann::json> runs(ctx.records.begin() + ctx.cases.size(), ctx.records.end());
-  auto groups = group_cases(ctx.s, ctx.cases, case_records);
-  io::write_file_atomic(out + "/study.csv", study_csv(ctx.s, ctx.cases, case_records));
+  auto groups = group_cases(ctx.s, ctx.cases, ctx.records);
+  io::write_file_atomic(out + "/study.csv", study_csv(ctx.s, ctx.cases, ctx.records));
   io::write_file_atomic(out + "/summary.csv", summary_csv(ctx.s, groups));
-  io::write_file_atomic(out + "/report.md", study_report(ctx.s, ctx.cases, case_records, groups, runs));
+  io::write_file_atomic(out + "/report.md",
+                        study_report(ctx.s, ctx.cases, ctx.records, groups, ctx.runs));
 }
 
 }  // namespace
@@ -107,10 +123,8 @@ RunTotals run_study(const Study& s, const RunSettings& settings) {
   run_tasks(tasks, settings.jobs);
   ctx.progress.finish();
   write_outputs(ctx);
-  for (const auto& r : ctx.records) {
-    totals.trajectories += r["trajectories"].get<long>();
-    totals.steps += r["steps"].get<long>();
-  }
+  for (const auto& r : ctx.records) totals.trajectories += r.trajectories, totals.steps += r.steps;
+  for (const auto& r : ctx.runs) totals.trajectories += r.trajectories, totals.steps += r.steps;
   return totals;
 }
 

@@ -5,34 +5,24 @@
 #include <array>
 #include <cmath>
 #include <map>
+#include <optional>
 
 #include "bubbledem/geometry/postures.hpp"
 
 namespace bubbledem::study {
 namespace {
 
-std::string num(const nlohmann::json& v, int decimals) {
-  if (v.is_null()) return "";
-  if (v.is_number_integer()) return std::to_string(v.get<long long>());
-  return fmt::format("{:.{}f}", v.get<double>(), decimals);
-}
-
 std::string num(double v, int decimals) { return fmt::format("{:.{}f}", v, decimals); }
-
-double value_or(const nlohmann::json& v, double fallback) {
-  return v.is_number() ? v.get<double>() : fallback;
-}
+std::string num(const std::optional<double>& v, int decimals) { return v ? num(*v, decimals) : ""; }
 
 // The transitions as one CSV cell, inner to outer: "112.250;330.500".
-std::string offsets_cell(const nlohmann::json& offsets) {
+std::string offsets_cell(const std::vector<TransitionRecord>& transitions) {
   std::string out;
-  for (const auto& x : offsets) out += (out.empty() ? "" : ";") + num(x, 3);
+  for (const auto& t : transitions) out += (out.empty() ? "" : ";") + num(t.offset_um, 3);
   return out;
 }
 
-std::string bool_cell(const nlohmann::json& v) {
-  return v.is_boolean() ? (v.get<bool>() ? "true" : "false") : "";
-}
+std::string bool_cell(const std::optional<bool>& v) { return v ? (*v ? "true" : "false") : ""; }
 
 std::string posture_columns(const std::string& label) {
   if (label.empty()) return ",";
@@ -63,6 +53,20 @@ std::string axes_row(const Study& s, const std::vector<std::string>& labels, int
 
 void add(Stat& st, std::vector<double>& v) { st = stat_of(v); }
 
+// study.csv's columns from critical_offset_um on.
+std::string record_cells(const CaseRecord& r) {
+  const EventRecord& e = r.events;
+  return num(r.critical_offset_um, 3) + "," + num(r.bracket_lo_um, 3) + "," +
+         num(r.bracket_hi_um, 3) + "," + num(r.critical_angle_deg, 3) + "," +
+         num(r.capture_probability * 100, 3) + "," + num(r.capture_probability_outer * 100, 3) +
+         "," + num(r.critical_induction_time_ms, 3) + "," + num(r.verrelli_induction_time_ms, 3) +
+         "," + num(e.terminal_velocity_mm_s, 3) + "," + num(e.speed_at_collision_mm_s, 3) + "," +
+         num(e.speed_at_D_mm_s, 3) + "," + num(e.speed_at_E_mm_s, 3) + "," +
+         num(e.rotation_D_to_E_deg, 2) + "," + std::to_string(e.stages_seen) + "," +
+         bool_cell(r.monotonic) + "," + offsets_cell(r.transitions) + "," +
+         std::to_string(r.trajectories) + "," + std::to_string(r.steps);
+}
+
 }  // namespace
 
 Stat stat_of(const std::vector<double>& v) {
@@ -79,7 +83,7 @@ Stat stat_of(const std::vector<double>& v) {
 }
 
 std::vector<Group> group_cases(const Study& s, const std::vector<Case>& cases,
-                               const std::vector<nlohmann::json>& records) {
+                               const std::vector<CaseRecord>& records) {
   std::vector<Group> groups;
   std::map<std::vector<std::string>, size_t> index;
   std::vector<std::array<std::vector<double>, 7>> values;
@@ -96,20 +100,20 @@ std::vector<Group> group_cases(const Study& s, const std::vector<Case>& cases,
       groups.push_back(g);
       values.emplace_back();
     }
-    const nlohmann::json& r = records[c.index];
+    const CaseRecord& r = records[c.index];
     auto& v = values[it->second];
-    v[0].push_back(r["critical_angle_deg"].get<double>());
-    v[1].push_back(r["capture_probability"].get<double>() * 100);
-    if (r["critical_induction_time_ms"].is_number()) v[2].push_back(r["critical_induction_time_ms"].get<double>());
-    v[3].push_back(r["verrelli_induction_time_ms"].get<double>());
-    v[4].push_back(r["critical_offset_um"].get<double>());
-    v[5].push_back(value_or(r["rotation_D_to_E_deg"], 0));
-    double outer = r["capture_probability_outer"].get<double>() * 100;
+    v[0].push_back(r.critical_angle_deg);
+    v[1].push_back(r.capture_probability * 100);
+    if (r.critical_induction_time_ms) v[2].push_back(*r.critical_induction_time_ms);
+    v[3].push_back(r.verrelli_induction_time_ms);
+    v[4].push_back(r.critical_offset_um);
+    v[5].push_back(r.events.rotation_D_to_E_deg.value_or(0));
+    double outer = r.capture_probability_outer * 100;
     v[6].push_back(outer);
     Group& g = groups[it->second];
-    g.min_stages_seen = std::min(g.min_stages_seen, r["stages_seen"].get<int>());
-    g.monotonic_checked += r["monotonic"].is_boolean();
-    g.non_monotonic += r["monotonic"] == false;
+    g.min_stages_seen = std::min(g.min_stages_seen, r.events.stages_seen);
+    g.monotonic_checked += r.monotonic.has_value();
+    g.non_monotonic += r.monotonic == false;
     g.max_capture_gap_percent = std::max(g.max_capture_gap_percent, std::abs(v[1].back() - outer));
   }
   for (size_t i = 0; i < groups.size(); ++i) {
@@ -123,7 +127,7 @@ std::vector<Group> group_cases(const Study& s, const std::vector<Case>& cases,
 }
 
 std::string study_csv(const Study& s, const std::vector<Case>& cases,
-                      const std::vector<nlohmann::json>& records) {
+                      const std::vector<CaseRecord>& records) {
   std::string out = "case," + axes_header(s) +
                     "critical_offset_um,bracket_low_um,bracket_high_um,critical_angle_deg,"
                     "capture_probability_percent,capture_probability_outer_percent,"
@@ -131,20 +135,8 @@ std::string study_csv(const Study& s, const std::vector<Case>& cases,
                     "verrelli_induction_time_ms,terminal_velocity_mm_s,speed_at_collision_mm_s,"
                     "speed_at_D_mm_s,speed_at_E_mm_s,rotation_D_to_E_deg,stages_seen,"
                     "monotonic,transitions_um,trajectories,steps\n";
-  for (const auto& c : cases) {
-    const nlohmann::json& r = records[c.index];
-    out += c.id + "," + axes_row(s, c.labels, c.shape) + num(r["critical_offset_um"], 3) + "," +
-           num(r["bracket_um"][0], 3) + "," + num(r["bracket_um"][1], 3) + "," +
-           num(r["critical_angle_deg"], 3) + "," +
-           num(r["capture_probability"].get<double>() * 100, 3) + "," +
-           num(r["capture_probability_outer"].get<double>() * 100, 3) + "," +
-           num(r["critical_induction_time_ms"], 3) + "," + num(r["verrelli_induction_time_ms"], 3) +
-           "," + num(r["terminal_velocity_mm_s"], 3) + "," + num(r["speed_at_collision_mm_s"], 3) +
-           "," + num(r["speed_at_D_mm_s"], 3) + "," + num(r["speed_at_E_mm_s"], 3) + "," +
-           num(r["rotation_D_to_E_deg"], 2) + "," + num(r["stages_seen"], 0) + "," +
-           bool_cell(r["monotonic"]) + "," + offsets_cell(r["transitions_um"]) + "," +
-           num(r["trajectories"], 0) + "," + num(r["steps"], 0) + "\n";
-  }
+  for (const auto& c : cases)
+    out += c.id + "," + axes_row(s, c.labels, c.shape) + record_cells(records[c.index]) + "\n";
   return out;
 }
 

@@ -1,26 +1,86 @@
 #pragma once
-// What a study keeps of each finished case: a flat JSON record in display units (the unit in
-// every key). Records are what the journal stores and what every output is written from, so
-// a resumed study writes the same bytes as an uninterrupted one.
+// What a study keeps of each finished case: a typed record in display units (the unit in every
+// field's name), stored in the journal as a flat JSON object with the same names as keys. Every
+// output is written from the records as the journal gives them back (JSON round trip, in which
+// finite doubles survive exactly), so a resumed study writes the same bytes as an
+// uninterrupted one.
+#include <array>
 #include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
 
 #include "bubbledem/run/collision_angle.hpp"
 #include "bubbledem/run/critical.hpp"
 
 namespace bubbledem::study {
 
-// critical_offset_um, bracket_um, critical_angle_deg, capture_probability (the captured area
-// fraction), capture_probability_outer ((R_c/R_b)^2), critical_induction_time_ms,
-// verrelli_induction_time_ms, transitions_um, transitions (offset, bracket, phi and tau at
-// each), monotonic, scan_step_um, speeds, event times, stages_seen, rotation_D_to_E_deg,
-// trajectories, steps.
-nlohmann::json critical_record(const CriticalResult& c);
+// What a trajectory's events give a record: the run at R_c, or a collision run. Empty where
+// the event was not reached.
+struct EventRecord {
+  double terminal_velocity_mm_s = 0;
+  std::optional<double> speed_at_collision_mm_s, speed_at_D_mm_s, speed_at_E_mm_s;  // C, D, E
+  std::optional<double> t_B_ms, t_C_ms, t_D_ms, t_E_ms;
+  int stages_seen = 1;  // of stages 1..5, which begin at A..E (docs/model.md section 5)
+  std::optional<double> rotation_D_to_E_deg;  // how far the particle turned from D to E
+};
 
-// A run at a wanted collision angle (Figure 7): x0, phi, outcome, speeds at the events, the
-// largest speed after C and where, the speed extrema between D and E, stage durations.
-nlohmann::json collision_record(const OffsetForAngle& f, const TrajectoryResult& r);
+// A boundary between captured and not captured offsets along the release line.
+struct TransitionRecord {
+  double offset_um = 0;                         // its captured end
+  double bracket_lo_um = 0, bracket_hi_um = 0;  // JSON: bracket_um [lo, hi]
+  bool capture_ends = true;                     // JSON: capture "ends" | "begins"
+  double collision_angle_deg = 0;               // phi of the captured run at offset_um
+  std::optional<double> induction_time_ms;
+};
 
-// The record as the journal gives it back (JSON round trip: doubles survive exactly).
+// One case: a critical-offset search (CriticalResult in display units).
+struct CaseRecord {
+  EventRecord events;  // of the trajectory at R_c
+  CriticalOutcome outcome = CriticalOutcome::bracketed;  // JSON: "bracketed", "never_captured", ...
+  double critical_offset_um = 0;
+  double bracket_lo_um = 0, bracket_hi_um = 0;  // JSON: bracket_um [lo, hi]
+  double critical_angle_deg = 0;
+  double capture_probability = 0;        // the captured area fraction (a fraction, not percent)
+  double capture_probability_outer = 0;  // (R_c/R_b)^2
+  std::optional<double> critical_induction_time_ms;
+  double verrelli_induction_time_ms = 0;
+  // Inner to outer. JSON: also transitions_um, their offsets.
+  std::vector<TransitionRecord> transitions;
+  std::optional<bool> monotonic;  // empty: not checked (no scan)
+  double scan_step_um = 0;
+  int trajectories = 0;
+  long steps = 0;
+};
+
+// A run at a wanted collision angle (Figure 7).
+struct CollisionRecord {
+  EventRecord events;
+  double x0_um = 0;
+  std::optional<double> collision_angle_deg;
+  bool captured = false;
+  std::string end_reason;
+  std::optional<double> induction_time_ms;
+  double max_speed_after_C_mm_s = 0;
+  double max_speed_polar_angle_deg = 0;  // of the centre, where the speed after C is largest
+  std::vector<double> speed_extrema_D_to_E_mm_s;  // at D, each local extremum, at E
+  std::array<std::optional<double>, 5> stage_durations_ms;  // A-B, B-C, C-D, D-E, E-end
+  int trajectories = 0;  // those of the angle finder, plus this run
+  long steps = 0;
+};
+
+CaseRecord critical_record(const CriticalResult& c);
+CollisionRecord collision_record(const OffsetForAngle& f, const TrajectoryResult& r);
+
+// The journal's JSON: one flat object, keys as the field names (above for the exceptions).
+nlohmann::json to_json(const CaseRecord& r);
+nlohmann::json to_json(const CollisionRecord& r);
+// Throw InputError whose key() names the field ("transitions[1].offset_um") when one is
+// missing or of the wrong type: a journal can be hand-edited or torn.
+CaseRecord case_record_from_json(const nlohmann::json& j);
+CollisionRecord collision_record_from_json(const nlohmann::json& j);
+
+// The JSON as the journal gives it back (doubles survive exactly; NaN and infinities become null).
 nlohmann::json round_trip(const nlohmann::json& record);
 
 }  // namespace bubbledem::study

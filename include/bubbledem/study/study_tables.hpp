@@ -1,10 +1,10 @@
 #pragma once
 // The study's tables: study.csv (one row per case) and summary.csv (per shape and angle,
 // mean and standard deviation over the postures), written from the case records.
-#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
+#include "bubbledem/study/records.hpp"
 #include "bubbledem/study/study.hpp"
 
 namespace bubbledem::study {
@@ -28,10 +28,10 @@ struct Group {
   double max_capture_gap_percent = 0;  // largest |capture - capture_outer| over the postures
 };
 std::vector<Group> group_cases(const Study& s, const std::vector<Case>& cases,
-                               const std::vector<nlohmann::json>& records);
+                               const std::vector<CaseRecord>& records);
 
 std::string study_csv(const Study& s, const std::vector<Case>& cases,
-                      const std::vector<nlohmann::json>& records);
+                      const std::vector<CaseRecord>& records);
 std::string summary_csv(const Study& s, const std::vector<Group>& groups);
 
 }  // namespace bubbledem::study
