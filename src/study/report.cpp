@@ -1,69 +1,23 @@
 // report.md (docs/model.md section 10 beside our numbers). Every number here comes from the case
-// records; nothing is timing-dependent, so the file is the same for any --jobs.
+// records; nothing is timing-dependent, so the file is the same for any --jobs. The sections
+// that compare with the paper are under study/paper/.
 #include "study/report.hpp"
 
 #include <fmt/format.h>
 
-#include <algorithm>
-#include <cmath>
-#include <functional>
-#include <optional>
-#include <numbers>
+#include <string>
+#include <utility>
+#include <vector>
 
-#include "study/paper/paper_reference.hpp"
+#include "study/paper/comparison.hpp"
+#include "study/paper/figure7.hpp"
+#include "study/paper/findings.hpp"
+#include "study/paper/paper_table.hpp"
 #include "study/report_line.hpp"
 #include "study/report_models.hpp"
 
 namespace bubbledem::study {
 namespace {
-
-using Opt = std::optional<double>;
-using Get = std::function<double(const Group&)>;
-
-const Get kPhi = [](const Group& g) { return g.angle_deg.mean; };
-const Get kP = [](const Group& g) { return g.capture_percent.mean; };
-const Get kTau = [](const Group& g) { return g.induction_ms.mean; };
-
-std::string cell(Opt v, int dec = 2) { return v ? fmt::format("{:.{}f}", *v, dec) : "n/a"; }
-std::string signed_cell(Opt v, int dec = 2) { return v ? fmt::format("{:+.{}f}", *v, dec) : "n/a"; }
-
-struct Lookup {
-  const Study& s;
-  const std::vector<Group>& groups;
-
-  const Group* find(const std::string& shape, double theta) const {
-    for (const auto& g : groups)
-      if (g.labels[0] == shape && std::abs(g.theta_deg - theta) < 1e-6) return &g;
-    return nullptr;
-  }
-  Opt get(const std::string& shape, double theta, const Get& f) const {
-    const Group* g = find(shape, theta);
-    return g ? Opt(f(*g)) : std::nullopt;
-  }
-  Opt drop(const std::string& shape, const Get& f) const {  // value(35.6) - value(85.7)
-    Opt a = get(shape, paper::kTheta_deg[0], f), b = get(shape, paper::kTheta_deg[2], f);
-    return a && b ? Opt(*a - *b) : std::nullopt;
-  }
-  Opt irregular_mean(double theta, const Get& f) const {
-    double sum = 0;
-    for (const char* n : paper::kIrregular) {
-      Opt v = get(n, theta, f);
-      if (!v) return std::nullopt;
-      sum += *v / paper::kIrregular.size();
-    }
-    return sum;
-  }
-};
-
-Opt minus(Opt a, Opt b) { return a && b ? Opt(*a - *b) : std::nullopt; }
-
-struct Table {
-  std::string text = "| quantity | paper | ours | ours − paper |\n| --- | ---: | ---: | ---: |\n";
-  void row(const std::string& q, double paper, Opt ours, int dec = 2) {
-    text += fmt::format("| {} | {:.{}f} | {} | {} |\n", q, paper, dec, cell(ours, dec),
-                        signed_cell(minus(ours, paper), dec));
-  }
-};
 
 // With further axes (film.model, ...), which of their values the comparisons use.
 std::string compared_values(const Study& s) {
@@ -120,327 +74,6 @@ std::string results_table(const Study& s, const std::vector<Group>& groups) {
         g.capture_percent.std, g.induction_ms.mean, g.induction_ms.std, g.verrelli_ms.mean,
         g.rotation_deg.mean);
   return t + "\n";
-}
-
-std::string velocity_section(const std::vector<CaseRecord>& records) {
-  Table t;
-  Opt v = records.empty() ? std::nullopt : Opt(records[0].events.terminal_velocity_mm_s);
-  t.row("terminal velocity (mm/s)", paper::kTerminalVelocity_mm_s, v);
-  return "## Terminal velocity\n\n" + t.text +
-         "\nStokes' law gives 12.52 mm/s for the sphere (MODEL.md section 9, item 9); every shape "
-         "has the same volume and the drag of the equivalent sphere, so the same terminal "
-         "velocity.\n\n";
-}
-
-void theta_rows(Table& t, const Lookup& L, const std::string& what,
-                const std::array<double, 3>& paper, const Get& f, bool sphere_minus_irregular) {
-  for (size_t i = 0; i < 3; ++i) {
-    double th = paper::kTheta_deg[i];
-    Opt d = sphere_minus_irregular ? minus(L.get("sphere", th, f), L.irregular_mean(th, f))
-                                   : minus(L.irregular_mean(th, f), L.get("sphere", th, f));
-    t.row(fmt::format("{} at θ = {}°", what, th), paper[i], d);
-  }
-}
-
-void drop_rows(Table& t, const Lookup& L, const std::string& what, double sphere,
-               const std::array<double, 6>& irregular, const Get& f) {
-  t.row(what + ", sphere", sphere, L.drop("sphere", f));
-  for (size_t i = 0; i < 6; ++i)
-    t.row(what + ", " + paper::kIrregular[i], irregular[i], L.drop(paper::kIrregular[i], f));
-}
-
-std::string angle_section(const Lookup& L) {
-  Table t;
-  t.row("φ_c of irregular-e at 55.4° (Figure 10)", paper::kPhiE_55, L.get("irregular-e", 55.4, kPhi));
-  t.row("φ_c of irregular-a at 55.4°", paper::kPhiA_55, L.get("irregular-a", 55.4, kPhi));
-  t.row("φ_c of irregular-f at 55.4°", paper::kPhiF_55, L.get("irregular-f", 55.4, kPhi));
-  drop_rows(t, L, "φ_c(35.6°) − φ_c(85.7°)", paper::kPhiDropSphere, paper::kPhiDrop, kPhi);
-  theta_rows(t, L, "mean(a–f) − sphere φ_c", paper::kPhiIrregularMinusSphere, kPhi, false);
-  return "## Critical collision angle φ_c (°)\n\n" + t.text +
-         "\nThe paper's own numbers disagree here: irregular-e's 45.30° (Figure 10) lies outside "
-         "the 51.12°–57.73° it gives for a–f at 55.4° (MODEL.md section 9, item 10).\n\n";
-}
-
-// Which capture probability the comparisons use, and how far the other one is.
-std::string probability_note(const Lookup& L) {
-  int n = 0, checked = 0, non_monotonic = 0;
-  double gap = 0;
-  for (const auto& g : L.groups)
-    n += g.capture_percent.n, checked += g.monotonic_checked, non_monotonic += g.non_monotonic,
-        gap = std::max(gap, std::abs(g.capture_percent.mean - g.capture_outer_percent.mean));
-  if (checked < n)
-    return "P_cap here is (R_c/R_b)²: with `critical.scan_step_um = 0` the search assumes, as "
-           "the paper does, that capture holds exactly on [0, R_c], and does not check it.\n\n";
-  return fmt::format(
-      "P_cap here, and everywhere else in this report, is `capture_probability`: the captured "
-      "area fraction of the release plane along the release line, ∫c(x₀) 2πx₀ dx₀ / (πR_b²). "
-      "The paper's formula (R_c/R_b)² (`capture_probability_outer`, R_c the outermost captured "
-      "offset) is the same number when capture holds exactly on [0, R_c], as the paper assumes; "
-      "here {} of the {} postures compared are not captured that way, and the group means of "
-      "the two differ by at most {:.2f} points (see \"Capture along the release line\").\n\n",
-      non_monotonic, n, gap);
-}
-
-std::string probability_section(const Lookup& L) {
-  Table t;
-  t.row("P_cap of irregular-a at 55.4° (%)", paper::kPA_55, L.get("irregular-a", 55.4, kP));
-  t.row("P_cap of irregular-f at 55.4° (%)", paper::kPF_55, L.get("irregular-f", 55.4, kP));
-  drop_rows(t, L, "P_cap(35.6°) − P_cap(85.7°) (points)", paper::kPDropSphere, paper::kPDrop, kP);
-  theta_rows(t, L, "mean(a–f) − sphere P_cap (points)", paper::kPIrregularMinusSphere, kP, false);
-  return "## Capture probability P_cap (%)\n\n" + t.text + "\n" + probability_note(L);
-}
-
-// How long D-E lasts in our runs, and how fast the particle still is at E.
-std::string film_to_tpcl_note(const std::vector<CaseRecord>& records) {
-  std::vector<double> de, vE;
-  for (const auto& r : records) {
-    const EventRecord& e = r.events;
-    if (e.t_D_ms && e.t_E_ms && e.speed_at_E_mm_s)
-      de.push_back(*e.t_E_ms - *e.t_D_ms), vE.push_back(*e.speed_at_E_mm_s);
-  }
-  if (de.empty()) return "";
-  Stat a = stat_of(de), b = stat_of(vE);
-  return fmt::format("In our critical trajectories E follows D after {:.2f} ± {:.2f} ms, with "
-                     "the particle still sliding at {:.2f} ± {:.2f} mm/s: τ_c is almost all film "
-                     "drainage (C–D). The paper's speeds at E (4.5–4.7 mm/s, Figure 7) suggest "
-                     "its E marks a slowing particle, a later event than ours.\n\n",
-                     a.mean, a.std, b.mean, b.std);
-}
-
-std::string induction_section(const Lookup& L, const std::vector<CaseRecord>& records) {
-  Table t;
-  t.row("τ_c of the sphere at 55.4° (ms)", paper::kTauSphere_55, L.get("sphere", 55.4, kTau), 1);
-  t.row("τ_c of irregular-a at 55.4° (ms)", paper::kTauA_55, L.get("irregular-a", 55.4, kTau), 1);
-  t.row("τ_c of irregular-f at 55.4° (ms)", paper::kTauF_55, L.get("irregular-f", 55.4, kTau), 1);
-  theta_rows(t, L, "sphere − mean(a–f) τ_c (ms)", paper::kTauSphereMinusIrregular, kTau, true);
-  return "## Critical induction time τ_c = t_E − t_C (ms)\n\n" + t.text +
-         "\nτ_c depends on our definition of E (MODEL.md section 5: α > 0 and |dα/dt| < 1 rad/s "
-         "for 1 ms), which the paper does not give (section 9, item 7). Verrelli's correlation "
-         "is in the results table above.\n\n" + film_to_tpcl_note(records);
-}
-
-const CollisionRecord* collision_record_for(const Study& s,
-                                            const std::vector<CollisionRecord>& runs,
-                                            const paper::Figure7& f) {
-  for (size_t i = 0; i < s.collision_runs.size(); ++i) {
-    const CollisionRun& r = s.collision_runs[i];
-    if (r.shape == f.shape && std::abs(r.theta_deg - 55.4) < 1e-9 &&
-        std::abs(r.collision_angle_deg - f.phi_deg) < 1e-9)
-      return &runs[i];
-  }
-  return nullptr;
-}
-
-std::string sequence(const std::vector<double>& v) {
-  std::string out;
-  for (double x : v) out += (out.empty() ? "" : " → ") + fmt::format("{:.2f}", x);
-  return out.empty() ? "n/a" : out;
-}
-
-std::string figure7_run(const paper::Figure7& f, const CollisionRecord& r, bool with_sequence) {
-  Table t;
-  t.row("collision angle φ (°)", f.phi_deg, r.collision_angle_deg);
-  t.row("speed at C (mm/s)", f.speed_C, r.events.speed_at_collision_mm_s);
-  t.row("speed at D (mm/s)", f.speed_D, r.events.speed_at_D_mm_s);
-  t.row("speed at E (mm/s)", f.speed_E, r.events.speed_at_E_mm_s);
-  t.row("largest speed after C (mm/s)", f.max_speed, r.max_speed_after_C_mm_s);
-  t.row("C–E (ms)", f.C_to_E_ms, r.induction_time_ms, 1);
-  std::string text = fmt::format(
-      "### {} at θ = 55.4°, φ = {}°\n\nx₀ = {:.3f} µm ({} trajectories to find it): {} ({}).\n\n",
-      f.shape, f.phi_deg, r.x0_um, r.trajectories, r.captured ? "captured" : "not captured",
-      r.end_reason);
-  text += t.text;
-  text += fmt::format("\nOur largest speed after C is at a polar angle of {:.1f}° (the paper: near "
-                      "the equator). Stage durations (ms), stages 1–5: ",
-                      r.max_speed_polar_angle_deg);
-  for (size_t i = 0; i < r.stage_durations_ms.size(); ++i) {
-    const auto& d = r.stage_durations_ms[i];
-    text += (i ? ", " : "") + (d ? fmt::format("{:.2f}", *d) : std::string("n/a"));
-  }
-  text += ".\n";
-  if (with_sequence)
-    text += fmt::format("\nSpeed extrema between D and E (mm/s): paper 12.93 → {} ; ours {}.\n",
-                        sequence({paper::kFig7E_DtoE.begin(), paper::kFig7E_DtoE.end()}),
-                        sequence(r.speed_extrema_D_to_E_mm_s));
-  if (!r.captured)
-    text += "\nIn our model this collision angle lies beyond the critical one, so the film does "
-            "not rupture: there is no D or E, and the paper's stages 4–5 cannot be compared.\n";
-  return text + "\n";
-}
-
-// The case of a Figure 7 shape at θ = 55.4°, its first posture (and the first value of every
-// further axis); nullptr if the study has none.
-const Case* analogue_case(const Study& s, const std::vector<Case>& cases, const paper::Figure7& f) {
-  size_t posture = s.axis_index("posture");
-  for (const auto& c : cases) {
-    if (c.labels[0] != f.shape ||
-        std::abs(c.params.contact_angle_rad * 180 / std::numbers::pi - 55.4) > 1e-9)
-      continue;
-    bool first_posture = posture >= s.axes.size() || c.labels[posture].empty() ||
-                         c.labels[posture] == s.axes[posture].labels.front();
-    if (first_posture && s.at_first_values(c.labels)) return &c;
-  }
-  return nullptr;
-}
-
-// Our own critical trajectory for a Figure 7 shape (first posture), for comparison.
-std::string critical_analogue(const Study& s, const std::vector<Case>& cases,
-                              const std::vector<CaseRecord>& records, const paper::Figure7& f) {
-  const Case* c = analogue_case(s, cases, f);
-  if (!c) return "";
-  const CaseRecord& r = records[c->index];
-  const EventRecord& e = r.events;
-  Table t;
-  t.row("collision angle φ (°): paper's run vs our φ_c", f.phi_deg, r.critical_angle_deg);
-  t.row("speed at C (mm/s)", f.speed_C, e.speed_at_collision_mm_s);
-  t.row("speed at D (mm/s)", f.speed_D, e.speed_at_D_mm_s);
-  t.row("speed at E (mm/s)", f.speed_E, e.speed_at_E_mm_s);
-  t.row("C–E (ms)", f.C_to_E_ms, r.critical_induction_time_ms, 1);
-  return fmt::format("Our nearest captured run is the critical trajectory of case `{}` (φ_c = {:.2f}°); "
-                     "its C–D {} ms and D–E {} ms:\n\n{}\n",
-                     c->id, r.critical_angle_deg, cell(minus(e.t_D_ms, e.t_C_ms), 1),
-                     cell(minus(e.t_E_ms, e.t_D_ms), 2), t.text);
-}
-
-std::string figure7_section(const Study& s, const std::vector<Case>& cases,
-                            const std::vector<CaseRecord>& records,
-                            const std::vector<CollisionRecord>& runs) {
-  std::string text = "## Figure 7: single runs at the paper's collision angles\n\n"
-                     "Found with the collision-angle finder (`simulate --collision-angle-deg`), "
-                     "then run to rest, sampled every 10 µs.\n\n";
-  bool any = false;
-  for (const auto* f : {&paper::kFig7Sphere, &paper::kFig7E})
-    if (const CollisionRecord* r = collision_record_for(s, runs, *f)) {
-      text += figure7_run(*f, *r, f == &paper::kFig7E);
-      if (!r->captured) text += critical_analogue(s, cases, records, *f);
-      any = true;
-    }
-  if (!any) text += "Not in this study (add them as [[study.collision_runs]]).\n\n";
-  return text + "The paper notes its Figure 7 durations do not match its own speeds and bubble "
-                "size (MODEL.md section 9, item 10).\n\n";
-}
-
-// Spearman's rank correlation (average ranks for ties).
-double spearman(const std::vector<double>& x, const std::vector<double>& y) {
-  auto ranks = [](const std::vector<double>& v) {
-    std::vector<double> r(v.size());
-    for (size_t i = 0; i < v.size(); ++i) {
-      double less = 0, equal = 0;
-      for (double w : v) less += w < v[i], equal += w == v[i];
-      r[i] = less + (equal + 1) / 2;
-    }
-    return r;
-  };
-  std::vector<double> a = ranks(x), b = ranks(y);
-  double ma = 0, mb = 0, sab = 0, saa = 0, sbb = 0;
-  for (size_t i = 0; i < a.size(); ++i) ma += a[i] / a.size(), mb += b[i] / b.size();
-  for (size_t i = 0; i < a.size(); ++i)
-    sab += (a[i] - ma) * (b[i] - mb), saa += (a[i] - ma) * (a[i] - ma), sbb += (b[i] - mb) * (b[i] - mb);
-  return saa > 0 && sbb > 0 ? sab / std::sqrt(saa * sbb) : 0;
-}
-
-// Irregular vs sphere at one angle: how many irregular shapes exceed (or fall below) it.
-std::string compare_line(const Lookup& L, double th, const Get& f, bool larger, const char* unit) {
-  Opt sphere = L.get("sphere", th, f);
-  if (!sphere) return fmt::format("  - θ = {}°: no sphere case\n", th);
-  int n = 0, yes = 0;
-  std::string vals;
-  for (const auto& g : L.groups) {
-    if (g.labels[0] == "sphere" || std::abs(g.theta_deg - th) > 1e-6) continue;
-    double v = f(g);
-    ++n, yes += larger ? v > *sphere : v < *sphere;
-    vals += fmt::format("{}{} {:.2f}", vals.empty() ? "" : ", ", g.labels[0], v);
-  }
-  return fmt::format("  - θ = {}°: sphere {:.2f} {}; {} of {} irregular shapes {} ({})\n", th, *sphere,
-                     unit, yes, n, larger ? "larger" : "shorter", vals);
-}
-
-std::string trend_line(const Lookup& L, double th, const Get& f) {
-  std::vector<double> sph, val;
-  for (const auto& g : L.groups)
-    if (std::abs(g.theta_deg - th) < 1e-6) sph.push_back(L.s.shapes[g.shape].sphericity()), val.push_back(f(g));
-  if (sph.size() < 3) return "too few shapes";
-  return fmt::format("{:+.2f}", spearman(sph, val));
-}
-
-// The mean irregular-minus-sphere difference beside the typical posture spread.
-std::string spread_note(const Lookup& L, const Get& f) {
-  std::vector<double> diffs, spreads;
-  for (double th : paper::kTheta_deg) {
-    Opt d = minus(L.irregular_mean(th, f), L.get("sphere", th, f));
-    if (d) diffs.push_back(*d);
-  }
-  for (const auto& g : L.groups)
-    if (g.labels[0] != "sphere")
-      spreads.push_back(f(g) == g.angle_deg.mean ? g.angle_deg.std
-                        : f(g) == g.capture_percent.mean ? g.capture_percent.std
-                                                         : g.induction_ms.std);
-  if (diffs.empty() || spreads.empty()) return "";
-  return fmt::format(" Mean(a–f) − sphere, averaged over the angles: {:+.2f}; the typical "
-                     "standard deviation over postures: {:.2f}.",
-                     stat_of(diffs).mean, stat_of(spreads).mean);
-}
-
-std::string finding(const Lookup& L, const std::string& title, const Get& f, bool larger,
-                    const char* unit) {
-  std::string text = "- **" + title + "**\n";
-  int supported = 0, total = 0;
-  std::string trend;
-  for (double th : paper::kTheta_deg) {
-    if (!L.get("sphere", th, f)) continue;
-    text += compare_line(L, th, f, larger, unit);
-    ++total;
-    int n = 0, yes = 0;
-    Opt sphere = L.get("sphere", th, f);
-    for (const auto& g : L.groups)
-      if (g.labels[0] != "sphere" && std::abs(g.theta_deg - th) < 1e-6)
-        ++n, yes += larger ? f(g) > *sphere : f(g) < *sphere;
-    supported += n > 0 && yes == n;
-    trend += fmt::format("{}θ = {}°: {}", trend.empty() ? "" : ", ", th, trend_line(L, th, f));
-  }
-  text += fmt::format("  - Spearman correlation with sphericity (the paper implies {}): {}\n",
-                      larger ? "negative" : "positive", trend.empty() ? "n/a" : trend);
-  text += fmt::format("  - Verdict: {}.{}\n",
-                      total == 0 ? "not testable in this study"
-                      : supported == total ? "supported at every angle"
-                      : supported > 0      ? fmt::format("supported at {} of {} angles", supported, total)
-                                           : "not supported at any angle",
-                      spread_note(L, f));
-  return text;
-}
-
-std::string stages_finding(const std::vector<Group>& groups) {
-  int worst = 5;
-  std::string which;
-  for (const auto& g : groups)
-    if (g.min_stages_seen < 5) worst = std::min(worst, g.min_stages_seen), which += fmt::format(" {}/{}", g.labels[0], g.theta_deg);
-  return worst == 5 ? "- **Five stages for every shape**: supported: every critical trajectory "
-                      "(each shape, angle and posture) passes B, C, D and E, so all five stages "
-                      "occur.\n"
-                    : fmt::format("- **Five stages for every shape**: not everywhere: as few as {} "
-                                  "stages in{}.\n", worst, which);
-}
-
-std::string rotation_finding(const std::vector<Group>& groups) {
-  std::vector<double> sphere, irregular;
-  for (const auto& g : groups) (g.labels[0] == "sphere" ? sphere : irregular).push_back(g.rotation_deg.mean);
-  Stat s = stat_of(sphere), i = stat_of(irregular);
-  return fmt::format(
-      "- **Edges and vertices attach first and make the particle rotate**: between D and E the "
-      "sphere turns {:.2f}° on average and the irregular shapes {:.2f}° (range of group means "
-      "{:.2f}–{:.2f}°). {}. (The attaching feature itself is not recorded; the rotation is the "
-      "evidence.)\n",
-      s.mean, i.mean, irregular.empty() ? 0 : *std::min_element(irregular.begin(), irregular.end()),
-      irregular.empty() ? 0 : *std::max_element(irregular.begin(), irregular.end()),
-      i.n == 0 ? "Not testable" : i.mean > s.mean + 1 ? "Supported" : "Not supported");
-}
-
-std::string findings_section(const Lookup& L) {
-  return "## The paper's qualitative findings\n\n" + stages_finding(L.groups) +
-         finding(L, "Irregular particles have larger φ_c than spheres, more so the lower the sphericity", kPhi, true, "°") +
-         finding(L, "Irregular particles have larger P_cap than spheres, more so the lower the sphericity", kP, true, "%") +
-         finding(L, "Irregular particles have shorter τ_c than spheres, more so the lower the sphericity", kTau, false, "ms") +
-         rotation_finding(L.groups) + "\n";
 }
 
 std::string differences_note() {
@@ -511,12 +144,13 @@ std::string study_report(const Study& s, const std::vector<Case>& cases,
                          const std::vector<Group>& groups,
                          const std::vector<CollisionRecord>& collision_records) {
   std::vector<Group> compared = paper_groups(s, groups);
-  Lookup L{s, compared};
-  return header(s, cases, case_records) + results_table(s, groups) + velocity_section(case_records) +
-         angle_section(L) + probability_section(L) + induction_section(L, case_records) +
-         figure7_section(s, cases, case_records, collision_records) + findings_section(L) +
-         release_line_section(s, groups) +
-         further_axis_sections(s, cases, case_records, groups) + differences_note() + figures_section(s);
+  paper::Lookup L{s, compared};
+  return header(s, cases, case_records) + results_table(s, groups) +
+         paper::comparison_sections(L, case_records) +
+         paper::figure7_section(s, cases, case_records, collision_records) +
+         paper::findings_section(L) + release_line_section(s, groups) +
+         further_axis_sections(s, cases, case_records, groups) + differences_note() +
+         figures_section(s);
 }
 
 }  // namespace bubbledem::study
