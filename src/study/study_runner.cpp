@@ -46,8 +46,12 @@ struct Context {
   // write the same bytes.
   void finish(size_t i, const nlohmann::json& record, const std::string& what) {
     nlohmann::json kept = round_trip(record);
-    if (i < cases.size()) records[i] = case_record_from_json(kept);
-    else runs[i - cases.size()] = collision_record_from_json(kept);
+    try {
+      if (i < cases.size()) records[i] = case_record_from_json(kept);
+      else runs[i - cases.size()] = collision_record_from_json(kept);
+    } catch (const InputError& e) {  // JSON has no NaN or infinity: they come back as null
+      throw SimulationError(id(i) + ": " + e.key() + " is not a finite number");
+    }
     journal.append(id(i), kept);
     progress.case_done(what);
   }
