@@ -273,7 +273,7 @@ std::vector<Key> build() {
                      "simulated-time limit"));
   v.push_back(choice("run.stop_at", &P::stop_at,
                      {{"rest", StopAt::rest}, {"E", StopAt::stable_tpcl}, {"D", StopAt::rupture}},
-                     "end the run at rest (MODEL.md), or early at event E or D"));
+                     "end the run at rest (docs/model.md section 5), or early at event E or D"));
   v.push_back(choice("numerics.mode", &P::mode,
                      {{"adaptive", StepMode::adaptive}, {"fixed", StepMode::fixed}},
                      "time stepping"));
@@ -284,7 +284,7 @@ std::vector<Key> build() {
   v.push_back(number("numerics.min_dt_s", "s", &P::min_dt_s, 1, kPositive,
                      "adaptive: smallest step"));
   v.push_back(number("numerics.gap_fraction", "", &P::gap_fraction, 1, Range{0, 1, true, false},
-                     "adaptive: a step closes at most this fraction of the gap h"));
+                     "adaptive: a closing step shrinks the gap by at most this fraction of h - h_crit (at least 0.01 h_crit)"));
   v.push_back(number("numerics.path_fraction", "R", &P::path_fraction, 1, Range{0, 1, true, false},
                      "adaptive: a step moves the particle at most this fraction of R"));
   v.push_back(number("numerics.max_rotation_rad", "rad", &P::max_rotation_rad, 1,

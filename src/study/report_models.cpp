@@ -202,13 +202,13 @@ struct AxisSection {
 const AxisSection kSections[] = {
     {"film_model", "Film models side by side (`film_models` axis)",
      "Means over the postures, per shape and contact angle, under each film model; the paper's "
-     "value where MODEL.md section 10 gives one (all at θ = 55.4°). The sphere is the same "
+     "value where docs/model.md section 10 gives one (all at θ = 55.4°). The sphere is the same "
      "under both models (the analytic sphere is its own Derjaguin limit).",
      "each model", [](const std::string& m) { return m + " model"; }},
     {"edge_radius_um", "By edge radius (`edge_radii_um` axis)",
      "Means over the postures, per shape and contact angle, at each edge and vertex rounding "
      "radius r_e (`shape.edge_radius_um`, which acts only under film.model = \"surface\"); the "
-     "paper's value where MODEL.md section 10 gives one (all at θ = 55.4°). The sphere has no "
+     "paper's value where docs/model.md section 10 gives one (all at θ = 55.4°). The sphere has no "
      "edges: one case per angle.",
      "each edge radius", [](const std::string& m) { return "r_e = " + m + " µm"; }},
 };

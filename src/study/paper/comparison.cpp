@@ -15,7 +15,7 @@ std::string velocity_section(const std::vector<CaseRecord>& records) {
   Opt v = records.empty() ? std::nullopt : Opt(records[0].events.terminal_velocity_mm_s);
   t.row("terminal velocity (mm/s)", kTerminalVelocity_mm_s, v);
   return "## Terminal velocity\n\n" + t.text +
-         "\nStokes' law gives 12.52 mm/s for the sphere (MODEL.md section 9, item 9); every shape "
+         "\nStokes' law gives 12.52 mm/s for the sphere (docs/model.md section 9, item 9); every shape "
          "has the same volume and the drag of the equivalent sphere, so the same terminal "
          "velocity.\n\n";
 }
@@ -46,7 +46,7 @@ std::string angle_section(const Lookup& L) {
   theta_rows(t, L, "mean(a–f) − sphere φ_c", kPhiIrregularMinusSphere, kPhi, false);
   return "## Critical collision angle φ_c (°)\n\n" + t.text +
          "\nThe paper's own numbers disagree here: irregular-e's 45.30° (Figure 10) lies outside "
-         "the 51.12°–57.73° it gives for a–f at 55.4° (MODEL.md section 9, item 10).\n\n";
+         "the 51.12°–57.73° it gives for a–f at 55.4° (docs/model.md section 9, item 10).\n\n";
 }
 
 // Which capture probability the comparisons use, and how far the other one is.
@@ -102,7 +102,7 @@ std::string induction_section(const Lookup& L, const std::vector<CaseRecord>& re
   t.row("τ_c of irregular-f at 55.4° (ms)", kTauF_55, L.get("irregular-f", 55.4, kTau), 1);
   theta_rows(t, L, "sphere − mean(a–f) τ_c (ms)", kTauSphereMinusIrregular, kTau, true);
   return "## Critical induction time τ_c = t_E − t_C (ms)\n\n" + t.text +
-         "\nτ_c depends on our definition of E (MODEL.md section 5: α > 0 and |dα/dt| < 1 rad/s "
+         "\nτ_c depends on our definition of E (docs/model.md section 5: α > 0 and |dα/dt| < 1 rad/s "
          "for 1 ms), which the paper does not give (section 9, item 7). Verrelli's correlation "
          "is in the results table above.\n\n" + film_to_tpcl_note(records);
 }

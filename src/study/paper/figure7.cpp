@@ -111,7 +111,7 @@ std::string figure7_section(const Study& s, const std::vector<Case>& cases,
     }
   if (!any) text += "Not in this study (add them as [[study.collision_runs]]).\n\n";
   return text + "The paper notes its Figure 7 durations do not match its own speeds and bubble "
-                "size (MODEL.md section 9, item 10).\n\n";
+                "size (docs/model.md section 9, item 10).\n\n";
 }
 
 }  // namespace bubbledem::study::paper
