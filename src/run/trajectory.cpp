@@ -68,6 +68,8 @@ void decimate(std::vector<Sample>& out, const Sample& s, double interval, double
 // The state at the start of a run: at release, or the shared prefix moved to (x0, y0).
 State start_state(const Model& m, const RunSpec& spec, const SettledStart* start,
                   TrajectoryResult& r, StageDetector& det) {
+  // Measured at the release point even when a prefix follows: GJK starts each query from the
+  // last one's separating axis, so the prefix's first gap depends on this one (to the bit).
   State st = initial_state(m, release_point(m.params, spec.x0_m, spec.y0_m));
   if (!start) {
     r.samples.push_back(sample_of(st));

@@ -44,14 +44,6 @@ std::string header(const Study& s, const std::vector<Case>& cases,
       s.name, s.file, s.hash, cases.size(), traj, steps) + compared_values(s);
 }
 
-// The group's name: its shape and the values of any further axis (not angle, not posture).
-std::string group_name(const Study& s, const Group& g) {
-  std::string n = g.labels[0];
-  for (size_t a = 1; a < s.axes.size(); ++a)
-    if (s.axes[a].def.column != "theta_deg" && !g.labels[a].empty()) n += " / " + g.labels[a];
-  return n;
-}
-
 // Compared with the paper: the groups at the first value of every further axis.
 std::vector<Group> paper_groups(const Study& s, const std::vector<Group>& groups) {
   std::vector<Group> out;

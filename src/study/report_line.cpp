@@ -18,14 +18,6 @@ constexpr const char* kIntro =
     "captured offset, differ. An interval of capture (or of no capture) narrower than the scan "
     "step can be missed.\n\n";
 
-// "irregular-d / surface": the shape and the values of the further axes.
-std::string group_name(const Study& s, const Group& g) {
-  std::string n = g.labels[0];
-  for (size_t a = 1; a < s.axes.size(); ++a)
-    if (s.is_further(a) && !g.labels[a].empty()) n += " / " + g.labels[a];
-  return n;
-}
-
 std::string table(const Study& s, const std::vector<Group>& groups) {
   std::string t =
       "| shape | θ (°) | postures | non-monotonic | P_cap (%) | (R_c/R_b)² (%) | "

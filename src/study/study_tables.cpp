@@ -167,4 +167,11 @@ std::string summary_csv(const Study& s, const std::vector<Group>& groups) {
   return out;
 }
 
+std::string group_name(const Study& s, const Group& g) {
+  std::string n = g.labels[0];
+  for (size_t a = 1; a < s.axes.size(); ++a)
+    if (s.is_further(a) && !g.labels[a].empty()) n += " / " + g.labels[a];
+  return n;
+}
+
 }  // namespace bubbledem::study

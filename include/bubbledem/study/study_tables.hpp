@@ -33,5 +33,8 @@ std::vector<Group> group_cases(const Study& s, const std::vector<Case>& cases,
 std::string study_csv(const Study& s, const std::vector<Case>& cases,
                       const std::vector<CaseRecord>& records);
 std::string summary_csv(const Study& s, const std::vector<Group>& groups);
+// A group's name in the report: "irregular-d / surface", its shape and the values of the
+// further axes (film model, edge radius).
+std::string group_name(const Study& s, const Group& g);
 
 }  // namespace bubbledem::study
