@@ -19,9 +19,8 @@ find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
 pkg_check_modules(OSMESA IMPORTED_TARGET osmesa)
 find_package(PNG)
-# Optional: Debian's Qhull (libqhull-dev), only for tools/bench_convex_hull, which times the
-# project's Quickhull against it (docs/shapes.md, "The convex hull: Quickhull today, Qhull next").
-find_package(Qhull QUIET)
+# Debian's Qhull (libqhull-dev): the convex hull of every shape (src/geometry/convex_hull.cpp).
+find_package(Qhull REQUIRED)
 
 file(GLOB_RECURSE BUBBLEDEM_SOURCES CONFIGURE_DEPENDS
   src/base/*.cpp src/model/*.cpp src/geometry/*.cpp src/physics/*.cpp src/run/*.cpp src/study/*.cpp
@@ -31,7 +30,7 @@ target_include_directories(bubbledem_core PUBLIC include PRIVATE src)
 # -Wno-restrict: GCC 12 false positive in std::string concatenation (GCC bug 105329).
 target_compile_options(bubbledem_core PRIVATE -Wall -Wextra -Wpedantic -Wno-restrict)
 target_link_libraries(bubbledem_core PUBLIC PkgConfig::BULLET Eigen3::Eigen spdlog::spdlog
-  nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus PRIVATE assimp::assimp)
+  nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus PRIVATE assimp::assimp Qhull::qhull_r)
 target_compile_definitions(bubbledem_core PUBLIC
   BUBBLEDEM_ASSET_DIR="${CMAKE_CURRENT_SOURCE_DIR}/assets/meshes")
 
@@ -53,8 +52,8 @@ if(TARGET bubbledem_render)
 endif()
 
 file(GLOB_RECURSE BUBBLEDEM_BENCH_SOURCES CONFIGURE_DEPENDS tools/*.cpp)
-# The Qhull comparison is built only with Qhull; qhull_hull.cpp is its part, not a tool.
-list(FILTER BUBBLEDEM_BENCH_SOURCES EXCLUDE REGEX "/tools/(bench_convex_hull|qhull_hull)\\.cpp$")
+# quickhull_hull.cpp is bench_convex_hull's part (the former hull it times), not a tool.
+list(FILTER BUBBLEDEM_BENCH_SOURCES EXCLUDE REGEX "/tools/(bench_convex_hull|quickhull_hull)\\.cpp$")
 foreach(bench_src ${BUBBLEDEM_BENCH_SOURCES})
   get_filename_component(bench_name ${bench_src} NAME_WE)
   add_executable(${bench_name} ${bench_src})
@@ -62,12 +61,8 @@ foreach(bench_src ${BUBBLEDEM_BENCH_SOURCES})
 endforeach()
 # make_grain's files must be the same bytes on any machine: no fused multiply-add.
 target_compile_options(make_grain PRIVATE -ffp-contract=off)
-if(TARGET Qhull::qhull_r)
-  add_executable(bench_convex_hull tools/bench_convex_hull.cpp tools/qhull_hull.cpp)
-  target_link_libraries(bench_convex_hull PRIVATE bubbledem_core Qhull::qhull_r)
-else()
-  message(STATUS "Qhull (libqhull-dev) not found: tools/bench_convex_hull is not built")
-endif()
+add_executable(bench_convex_hull tools/bench_convex_hull.cpp tools/quickhull_hull.cpp)
+target_link_libraries(bench_convex_hull PRIVATE bubbledem_core)
 
 enable_testing()
 find_package(Catch2 REQUIRED)

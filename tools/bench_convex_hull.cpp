@@ -1,13 +1,12 @@
-// Benchmark (issue 15): the convex hull of ~10^6 points by the project's Quickhull
-// (geometry::convex_hull, src/geometry/convex_hull.cpp) and by Debian's Qhull (tools/qhull_hull,
-// libqhull_r: the implementation tried in its place on branch qhull) side by side in one run,
-// on the same inputs. Built only when CMake finds Qhull (tools/setup.sh installs libqhull-dev).
+// Benchmark (issue 15): the convex hull of ~10^6 points by the project's hull (Debian's Qhull,
+// geometry::convex_hull) and by its former own Quickhull (tools/quickhull_hull.cpp) side by
+// side in one run, on the same inputs.
 //   build/bench_convex_hull [--repeat N]
 // Inputs: 10^6 normal random points (a few hundred on the hull) and a UV sphere of
 // 2000 x 499 + 2 = 998002 points (all on the hull, its quads planar in theory). Prints the
 // best wall time of N runs (default 3) of each hull and its vertex/triangle counts, volume
-// and area (they agree to round-off). Figures quoted in docs/shapes.md ("The convex hull: why
-// not Qhull").
+// and area (they agree to round-off). Figures quoted in docs/shapes.md ("The convex hull:
+// Qhull").
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <chrono>
@@ -23,7 +22,7 @@
 
 #include "bubbledem/geometry/convex_hull.hpp"
 #include "bubbledem/geometry/mass_properties.hpp"
-#include "qhull_hull.hpp"
+#include "quickhull_hull.hpp"
 
 namespace {
 
@@ -80,8 +79,8 @@ int main(int argc, char** argv) {
   std::printf("best of %d runs\n", repeat);
   for (const auto& [what, pts] : inputs) {
     std::printf("%s: %zu points\n", what.c_str(), pts.size());
-    time_hull("Quickhull", geo::convex_hull, pts, repeat);
-    time_hull("Qhull", bubbledem::tools::qhull_convex_hull, pts, repeat);
+    time_hull("Quickhull", bubbledem::tools::quickhull_convex_hull, pts, repeat);
+    time_hull("Qhull", geo::convex_hull, pts, repeat);
   }
   return 0;
 }

@@ -7,7 +7,7 @@ packages=(
   libbullet-dev libeigen3-dev libassimp-dev libspdlog-dev
   libtomlplusplus-dev libcli11-dev nlohmann-json3-dev catch2
   libosmesa6-dev libpng-dev
-  libqhull-dev  # only for tools/bench_convex_hull (the project's Quickhull against Qhull)
+  libqhull-dev  # the convex hull (Qhull)
   python3 python3-matplotlib python3-numpy
 )
 missing=()

@@ -1,212 +1,204 @@
-// Convex hull in double precision: Quickhull (C. B. Barber, D. P. Dobkin, H. Huhdanpaa,
-// "The Quickhull algorithm for convex hulls", ACM TOMS 22 (1996) 469-483), triangle faces.
+// Convex hull by Debian's Qhull (libqhull_r, the reentrant C library, in double precision;
+// C. B. Barber, D. P. Dobkin, H. Huhdanpaa, "The Quickhull algorithm for convex hulls", ACM
+// TOMS 22 (1996) 469-483): Qhull's facets cut into triangles by ear clipping. Why Qhull and
+// not the project's former Quickhull (kept in tools/quickhull_hull.cpp for the benchmark):
+// docs/shapes.md, "The convex hull: Qhull".
 //
-// Why not btConvexHullComputer: it rounds every input coordinate to a grid of 10216 steps
-// per bounding-box axis (btConvexHullComputer.cpp, `s /= btScalar(10216)`) and returns the
-// rounded vertices, which moves vertices by up to 1e-4 of the particle size and drops points
-// closer than that to the hull: far from exact mass properties. Here every hull vertex is an
-// input point, bit for bit; points within eps = 1e-11 x (bounding diagonal) of a face count
-// as on it.
+// Why not btConvexHullComputer: it rounds every input coordinate to a grid of 10216 steps per
+// bounding-box axis and returns the rounded vertices, far from exact mass properties.
+//
+// Every hull vertex is an input point, bit for bit: a triangle's corners are taken from
+// `points` by Qhull's point id, never from Qhull's own (possibly merged) geometry, and only
+// the vertices of Qhull's facets are used (its coplanar and interior points never are).
 #include "bubbledem/geometry/convex_hull.hpp"
 
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <array>
-#include <cmath>
-#include <functional>
-#include <numeric>
+#include <csetjmp>
+#include <cstdio>
+#include <cstdlib>
+#include <limits>
+#include <memory>
 #include <unordered_map>
 
 #include "bubbledem/error.hpp"
+
+extern "C" {
+#include <libqhull_r/libqhull_r.h>
+#include <libqhull_r/poly_r.h>
+}
 
 namespace bubbledem::geometry {
 namespace {
 
 using Eigen::Vector3d;
 
-struct Face {
-  std::array<int, 3> v{};  // counter-clockwise seen from outside
-  std::array<int, 3> adj{-1, -1, -1};  // adj[i]: face across edge v[i] -> v[i+1]
-  Vector3d n;              // unit outward normal
-  double d = 0;            // n . x = d on the face
-  std::vector<int> outside;  // points strictly above this face
-  bool alive = true;
-};
+// Qhull's defaults in 3-d: facets that are coplanar or concave within round-off are merged
+// (pre-merge 'C-0'). No 'Qt': its fan from one vertex folds over a merged facet that is
+// non-convex within round-off; no joggle ('QJ' would make points on a face
+// vertices), no scaling ('Qbb', 'QbB'), no 'Q12'.
+char kOptions[] = "qhull";
 
-std::string degenerate_message(const std::string& source) {
-  return "mesh '" + source +
-         "' is flat or degenerate: its points are coplanar (or collinear), so its convex hull "
-         "has no volume; a solid needs at least four non-coplanar points";
-}
-
-class Quickhull {
+// Qhull's messages (errors, warnings) go to memory, never to stderr.
+class MessageBuffer {
  public:
-  Quickhull(const std::vector<Vector3d>& p, const std::string& source) : p_(p), source_(source) {
-    Vector3d lo = p.front(), hi = lo;
-    for (const auto& x : p) lo = lo.cwiseMin(x), hi = hi.cwiseMax(x);
-    eps_ = 1e-11 * (hi - lo).norm();
+  MessageBuffer() : file_(open_memstream(&data_, &size_)) {
+    if (!file_) file_ = std::fopen("/dev/null", "w");
   }
-
-  TriangleMesh run() {
-    initial_simplex();
-    while (!pending_.empty()) {
-      const int f = pending_.back();
-      pending_.pop_back();
-      if (faces_[f].alive && !faces_[f].outside.empty()) add_point(f);
-    }
-    return collect();
+  ~MessageBuffer() {
+    if (file_) std::fclose(file_);
+    std::free(data_);
+  }
+  MessageBuffer(const MessageBuffer&) = delete;
+  MessageBuffer& operator=(const MessageBuffer&) = delete;
+  FILE* file() const { return file_; }
+  // Qhull's error message: the first line "QH6nnnn ..." it wrote (warnings, QH7nnnn, may
+  // come before it), else its first line.
+  std::string error_line() {
+    std::fflush(file_);
+    const std::string text = data_ ? std::string(data_, size_) : "";
+    size_t at = text.rfind("QH6", 0) == 0 ? 0 : text.find("\nQH6");
+    at = at == std::string::npos ? 0 : (at == 0 ? 0 : at + 1);
+    return text.substr(at, text.find('\n', at) - at);
   }
 
  private:
-  double height(int f, int i) const { return faces_[f].n.dot(p_[i]) - faces_[f].d; }
-
-  // Slots of deleted faces are reused, so memory stays proportional to the hull.
-  int make_face(int a, int b, int c) {
-    Face f;
-    f.v = {a, b, c};
-    f.n = (p_[b] - p_[a]).cross(p_[c] - p_[a]).normalized();
-    f.d = f.n.dot(p_[a]);
-    if (free_.empty()) {
-      faces_.push_back(std::move(f));
-      return int(faces_.size()) - 1;
-    }
-    const int slot = free_.back();
-    free_.pop_back();
-    faces_[slot] = std::move(f);
-    return slot;
-  }
-
-  int farthest_from(const std::function<double(const Vector3d&)>& dist) const {
-    int best = 0;
-    double best_d = -1;
-    for (int i = 0; i < int(p_.size()); ++i)
-      if (const double d = dist(p_[i]); d > best_d) best_d = d, best = i;
-    return best;
-  }
-
-  void initial_simplex() {
-    const int a = farthest_from([&](const Vector3d& x) { return x.x(); });  // any extreme point
-    const int b = farthest_from([&](const Vector3d& x) { return (x - p_[a]).norm(); });
-    const Vector3d ab = (p_[b] - p_[a]).normalized();
-    const int c = farthest_from([&](const Vector3d& x) { return ab.cross(x - p_[a]).norm(); });
-    const Vector3d nrm = ab.cross(p_[c] - p_[a]).normalized();
-    const int d = farthest_from([&](const Vector3d& x) { return std::abs(nrm.dot(x - p_[a])); });
-    if ((p_[b] - p_[a]).norm() <= eps_ || ab.cross(p_[c] - p_[a]).norm() <= eps_ ||
-        !nrm.allFinite() || std::abs(nrm.dot(p_[d] - p_[a])) <= 1e3 * eps_)
-      throw InputError(degenerate_message(source_));
-    std::array<int, 4> s = {a, b, c, d};
-    if (nrm.dot(p_[d] - p_[a]) > 0) std::swap(s[1], s[2]);  // d below face (a, b, c)
-    // Faces of the tetrahedron s0 s1 s2 s3, each counter-clockwise from outside.
-    const int f0 = make_face(s[0], s[1], s[2]), f1 = make_face(s[0], s[3], s[1]),
-              f2 = make_face(s[1], s[3], s[2]), f3 = make_face(s[2], s[3], s[0]);
-    faces_[f0].adj = {f1, f2, f3};
-    faces_[f1].adj = {f3, f2, f0};
-    faces_[f2].adj = {f1, f3, f0};
-    faces_[f3].adj = {f2, f1, f0};
-    std::vector<int> all(p_.size());
-    std::iota(all.begin(), all.end(), 0);
-    assign(all, {f0, f1, f2, f3});
-  }
-
-  // Each point goes to the first face it lies above; the others are inside and dropped.
-  void assign(const std::vector<int>& points, const std::vector<int>& faces) {
-    for (int i : points)
-      for (int f : faces)
-        if (height(f, i) > eps_) {
-          faces_[f].outside.push_back(i);
-          break;
-        }
-    for (int f : faces)
-      if (!faces_[f].outside.empty()) pending_.push_back(f);
-  }
-
-  struct HorizonEdge {
-    int a, b, outer;  // edge a -> b of a visible face; `outer` the hidden face across it
-  };
-
-  // Depth-first over the faces visible from point `eye`, listing the horizon edges in order.
-  void find_visible(int f, int eye, std::vector<int>& visible, std::vector<HorizonEdge>& horizon,
-                    int from_edge) {
-    faces_[f].alive = false;  // marks "visible"; visible faces are deleted anyway
-    visible.push_back(f);
-    for (int k = 0; k < 3; ++k) {
-      const int e = (from_edge + k) % 3;
-      const int g = faces_[f].adj[e];
-      if (!faces_[g].alive) continue;
-      if (height(g, eye) > eps_) {
-        const int a = faces_[f].v[(e + 1) % 3];  // enter g through the edge b -> a
-        int back = 0;
-        while (faces_[g].v[back] != a) ++back;
-        find_visible(g, eye, visible, horizon, back + 1);
-      } else {
-        horizon.push_back({faces_[f].v[e], faces_[f].v[(e + 1) % 3], g});
-      }
-    }
-  }
-
-  void add_point(int f) {
-    const auto& out = faces_[f].outside;
-    const int eye = *std::max_element(out.begin(), out.end(),
-                                      [&](int i, int j) { return height(f, i) < height(f, j); });
-    std::vector<int> visible;
-    std::vector<HorizonEdge> horizon;
-    find_visible(f, eye, visible, horizon, 0);
-    std::vector<int> orphans;
-    for (int g : visible) {
-      for (int i : faces_[g].outside)
-        if (i != eye) orphans.push_back(i);
-      std::vector<int>().swap(faces_[g].outside);
-      free_.push_back(g);
-    }
-    std::vector<int> fresh;
-    for (const auto& h : horizon) fresh.push_back(make_face(h.a, h.b, eye));
-    link(horizon, fresh);
-    assign(orphans, fresh);
-  }
-
-  // New face k spans horizon edge a_k -> b_k and the eye; the horizon is a closed loop.
-  void link(const std::vector<HorizonEdge>& horizon, const std::vector<int>& fresh) {
-    std::vector<std::pair<int, int>> starting_at;  // (horizon vertex a_k, new face k), sorted
-    for (size_t k = 0; k < horizon.size(); ++k) starting_at.emplace_back(horizon[k].a, fresh[k]);
-    std::sort(starting_at.begin(), starting_at.end());
-    for (size_t k = 0; k < horizon.size(); ++k) {
-      const HorizonEdge& h = horizon[k];
-      Face& nf = faces_[fresh[k]];
-      nf.adj[0] = h.outer;
-      // Across b -> eye: the new face whose horizon edge starts at b.
-      nf.adj[1] = std::lower_bound(starting_at.begin(), starting_at.end(), std::pair(h.b, -1))->second;
-      for (int e = 0; e < 3; ++e)
-        if (faces_[h.outer].v[e] == h.b) faces_[h.outer].adj[e] = fresh[k];
-    }
-    for (size_t k = 0; k < horizon.size(); ++k) {
-      const int next = faces_[fresh[k]].adj[1];
-      faces_[next].adj[2] = fresh[k];  // across eye -> a of `next`
-    }
-  }
-
-  TriangleMesh collect() const {
-    TriangleMesh hull;
-    std::unordered_map<int, int> index;
-    for (const auto& f : faces_) {
-      if (!f.alive) continue;
-      std::array<int, 3> t;
-      for (int k = 0; k < 3; ++k) {
-        auto [it, inserted] = index.try_emplace(f.v[k], int(hull.vertices.size()));
-        if (inserted) hull.vertices.push_back(p_[f.v[k]]);
-        t[k] = it->second;
-      }
-      hull.triangles.push_back(t);
-    }
-    return hull;
-  }
-
-  const std::vector<Vector3d>& p_;
-  std::string source_;
-  double eps_ = 0;
-  std::vector<Face> faces_;
-  std::vector<int> pending_;  // faces that may have outside points
-  std::vector<int> free_;     // reusable slots of deleted faces
+  char* data_ = nullptr;
+  size_t size_ = 0;
+  FILE* file_ = nullptr;
 };
+
+// One Qhull context, freed on every path out.
+class QhullContext {
+ public:
+  explicit QhullContext(FILE* messages) : qh_(std::make_unique<qhT>()) {
+    QHULL_LIB_CHECK
+    qh_zero(qh_.get(), messages);
+  }
+  ~QhullContext() {
+    qh_freeqhull(qh_.get(), !qh_ALL);
+    int still_long = 0, total_long = 0;
+    qh_memfreeshort(qh_.get(), &still_long, &total_long);
+  }
+  QhullContext(const QhullContext&) = delete;
+  QhullContext& operator=(const QhullContext&) = delete;
+  qhT* get() const { return qh_.get(); }
+
+ private:
+  std::unique_ptr<qhT> qh_;
+};
+
+std::string degenerate_message(const std::string& source, const std::string& why) {
+  return "mesh '" + source +
+         "' is flat or degenerate: its points are coplanar (or collinear), so its convex hull "
+         "has no volume; a solid needs at least four non-coplanar points (" + why + ")";
+}
+
+// Turn of a -> b -> c about the normal n (positive: counter-clockwise, a convex corner).
+double turn(const Vector3d& a, const Vector3d& b, const Vector3d& c, const Vector3d& n) {
+  return (b - a).cross(c - b).dot(n);
+}
+
+// Index i of a cycle whose corner (prev, i, next) is an ear: convex, and no other vertex of
+// the cycle in it. If round-off leaves none, the most convex corner.
+size_t find_ear(const std::vector<int>& cyc, const std::vector<Vector3d>& x, const Vector3d& n) {
+  const size_t m = cyc.size();
+  size_t best = 0;
+  double best_turn = -std::numeric_limits<double>::infinity();
+  for (size_t i = 0; i < m; ++i) {
+    const Vector3d &a = x[size_t(cyc[(i + m - 1) % m])], &b = x[size_t(cyc[i])],
+                   &c = x[size_t(cyc[(i + 1) % m])];
+    const double t = turn(a, b, c, n);
+    if (t > best_turn) best_turn = t, best = i;
+    if (t <= 0) continue;
+    bool ear = true;
+    for (size_t j = 0; j < m && ear; ++j) {
+      const Vector3d& p = x[size_t(cyc[j])];
+      if (j != i && j != (i + 1) % m && j != (i + m - 1) % m)
+        ear = !(turn(a, b, p, n) > 0 && turn(b, c, p, n) > 0 && turn(c, a, p, n) > 0);
+    }
+    if (ear) return i;
+  }
+  return best;
+}
+
+// One facet's vertex cycle (counter-clockwise about its outward normal n) as triangles:
+// a fan when the polygon is convex, else ear clipping. Qhull's merged facets are planar only
+// within round-off, so a vertex a hair above the plane can sit inside the polygon (a dart);
+// a fan would then fold, ears never overlap.
+void triangulate(std::vector<int> cyc, const std::vector<Vector3d>& x, const Vector3d& n,
+                 std::vector<std::array<int, 3>>& out) {
+  const size_t m = cyc.size();
+  bool convex = true;
+  for (size_t i = 0; i < m && convex; ++i)
+    convex = turn(x[size_t(cyc[i])], x[size_t(cyc[(i + 1) % m])], x[size_t(cyc[(i + 2) % m])], n) > 0;
+  if (convex) {
+    for (size_t i = 1; i + 1 < m; ++i) out.push_back({cyc[0], cyc[i], cyc[i + 1]});
+    return;
+  }
+  while (cyc.size() > 3) {
+    const size_t k = cyc.size(), i = find_ear(cyc, x, n);
+    out.push_back({cyc[(i + k - 1) % k], cyc[i], cyc[(i + 1) % k]});
+    cyc.erase(cyc.begin() + std::ptrdiff_t(i));
+  }
+  out.push_back({cyc[0], cyc[1], cyc[2]});
+}
+
+// Qhull's facets, each as its vertices in order around it (Qhull point ids, `ids`, facet k
+// having `counts[k]` of them) and its outward unit normal. qh_facet3vertex reports an
+// internal inconsistency by qh_errexit, which longjmps to qh->errexit, set here (unset, Qhull
+// would print to stderr and exit the program): then false. No object with a destructor lives
+// in this frame, so the jump skips none.
+bool facet_cycles(qhT* qh, std::vector<int>& ids, std::vector<int>& counts, std::vector<Vector3d>& normals) {
+  if (setjmp(qh->errexit)) {
+    qh->NOerrexit = True;
+    return false;
+  }
+  qh->NOerrexit = False;
+  facetT* facet = nullptr;
+  vertexT *vertex = nullptr, **vertexp = nullptr;
+  FORALLfacets {
+    setT* vertices = qh_facet3vertex(qh, facet);
+    FOREACHvertex_(vertices) ids.push_back(qh_pointid(qh, vertex->point));
+    counts.push_back(qh_setsize(qh, vertices));
+    normals.emplace_back(facet->normal[0], facet->normal[1], facet->normal[2]);
+    qh_settempfree(qh, &vertices);
+  }
+  qh->NOerrexit = True;
+  return true;
+}
+
+// Qhull's facets as triangles over the input points, counter-clockwise seen from outside.
+// qh_facet3vertex lists a facet's vertices around it (along its ridges; a simplicial facet by
+// facet->toporient) clockwise from outside (qh_ORIENTclock == 0), so the cycle is reversed.
+// That order is topological, hence consistent over the whole hull; a geometric test (the
+// cycle's vector area against facet->normal) is not: on sliver facets of nearly collinear
+// vertices (scan-like test, area 1e-15 of the hull's) the two disagree, and flipping them
+// would open the mesh.
+TriangleMesh collect(qhT* qh, const std::vector<Vector3d>& points, const std::string& source) {
+  std::vector<int> ids, counts;
+  std::vector<Vector3d> normals;
+  if (!facet_cycles(qh, ids, counts, normals))
+    throw InputError("mesh '" + source + "': Qhull could not list its convex hull's facets");
+  TriangleMesh hull;
+  std::unordered_map<int, int> index;  // Qhull point id -> hull vertex
+  size_t next = 0;
+  for (size_t k = 0; k < counts.size(); ++k) {
+    std::vector<int> cyc;
+    for (int j = 0; j < counts[k]; ++j) {
+      const int id = ids[next++];
+      if (id < 0 || size_t(id) >= points.size())
+        throw InputError("mesh '" + source + "': Qhull returned a vertex that is not an input point");
+      auto [it, inserted] = index.try_emplace(id, int(hull.vertices.size()));
+      if (inserted) hull.vertices.push_back(points[size_t(id)]);
+      cyc.push_back(it->second);
+    }
+    std::reverse(cyc.begin(), cyc.end());
+    triangulate(cyc, hull.vertices, normals[k], hull.triangles);
+  }
+  return hull;
+}
 
 }  // namespace
 
@@ -214,9 +206,26 @@ TriangleMesh convex_hull(const std::vector<Eigen::Vector3d>& points, const std::
   if (points.size() < 4)
     throw InputError("mesh '" + source + "' has " + std::to_string(points.size()) +
                      " distinct points; a solid needs at least four non-coplanar points");
-  for (const auto& p : points)
+  std::vector<coordT> coords;  // a copy: Qhull gets a mutable array, `points` stays untouched
+  coords.reserve(3 * points.size());
+  for (const auto& p : points) {
     if (!p.allFinite()) throw InputError("mesh '" + source + "' has a non-finite coordinate");
-  return Quickhull(points, source).run();
+    coords.insert(coords.end(), {p.x(), p.y(), p.z()});
+  }
+  // Qhull reports copies of one point as an internal error (QH6421), not as flat input.
+  if (std::all_of(points.begin(), points.end(), [&](const Vector3d& p) { return p == points[0]; }))
+    throw InputError(degenerate_message(source, "all its points are the same"));
+  MessageBuffer messages;
+  QhullContext context(messages.file());
+  qhT* qh = context.get();
+  const int code = qh_new_qhull(qh, 3, int(points.size()), coords.data(), False, kOptions,
+                                nullptr, messages.file());
+  if (code == qh_ERRsingular)
+    throw InputError(degenerate_message(source, "Qhull: " + messages.error_line()));
+  if (code != qh_ERRnone)
+    throw InputError("mesh '" + source + "': Qhull could not build its convex hull (exit code " +
+                     std::to_string(code) + "): " + messages.error_line());
+  return collect(qh, points, source);
 }
 
 }  // namespace bubbledem::geometry

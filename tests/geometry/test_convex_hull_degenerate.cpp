@@ -1,8 +1,8 @@
 // The double-precision hull on near-degenerate input: points jittered 1e-13 off the faces,
 // repeated, nearly coplanar (a scan's cloud; a UV sphere's quads): closed, Euler's F = 2V - 4,
 // vertices among the inputs, no point above a triangle by 1e-12 of the size, exact volume and
-// area. Written for Qhull (issue 15, branch qhull, 46944fd); they hold for the project's
-// Quickhull, which main keeps (docs/shapes.md, "The convex hull: Quickhull today, Qhull next").
+// area. The scan-like cloud is why the hull is Qhull's (docs/shapes.md, "The convex hull:
+// Qhull"): the former own Quickhull folded on seeds 3-9 of it.
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <catch2/catch.hpp>
@@ -169,4 +169,27 @@ TEST_CASE("hull of a cube with points jittered 1e-13 off its faces", "[geometry]
   CHECK(max_local_height(h, pts, 1) < 1e-12);
   CHECK_THAT(geo::mass_properties(h).volume, WithinRel(1.0, 1e-12));
   CHECK_THAT(geo::surface_area(h), WithinRel(6.0, 1e-12));
+}
+
+// A scan's cloud: nearly coplanar, repeated, jittered points on an icosahedron's faces and
+// edges. Tolerance 1e-12 of the size, ten times the jitter: a point may sit a jitter above the
+// ideal face, and Qhull merges facets non-convex within its round-off (about 1e-15 of the
+// coordinates, 1e-14 of the size). Volume and area: the exact icosahedron's within 1e-11 (the
+// jitter moves the faces by ~1e-13 of the size). A triangulation folded over a merged facet
+// keeps the volume but overcounts the area: the former own Quickhull did, by 2.3-32 % on seeds
+// 3-9, as does Qhull's own 'Qt' (1.6e-4 on one seed).
+TEST_CASE("hull of a scan-like cloud with nearly coplanar duplicated points", "[geometry][hull]") {
+  const auto ico = geo::convex_hull(solids::icosahedron_points(), "icosahedron");
+  const double edge = 100, size = edge * std::sqrt(1 + std::pow((1 + std::sqrt(5.0)) / 2, 2));
+  for (unsigned seed = 1; seed <= 10; ++seed) {
+    INFO("seed " << seed);
+    const auto pts = scan_like_points(ico, size, seed);
+    const auto h = geo::convex_hull(pts, "scan");
+    CHECK(geo::is_closed(h));
+    CHECK(h.triangles.size() == 2 * h.vertices.size() - 4);
+    for (const auto& v : h.vertices) CHECK(std::find(pts.begin(), pts.end(), v) != pts.end());
+    CHECK_THAT(geo::mass_properties(h).volume, WithinRel(5 * (3 + std::sqrt(5.0)) / 12 * std::pow(edge, 3), 1e-11));
+    CHECK_THAT(geo::surface_area(h), WithinRel(5 * std::sqrt(3.0) * edge * edge, 1e-11));
+    CHECK(max_local_height(h, pts, size) < 1e-12 * size);
+  }
 }

@@ -6,6 +6,7 @@
 // face.
 #include <catch2/catch.hpp>
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
@@ -262,12 +263,18 @@ TEST_CASE("squeeze film of a cube's square face facing the bubble: against 2-D R
   }
 }
 
+// The closure along a real approach, so each step's film is integrated afresh
+// (film.reuse_fraction=0): under the default reuse rule the level cube starts rocking below
+// about 1 um (the rule's lever for a turn, 2 sqrt(extent h), is a sphere's, 6x short of a
+// flat face's half width at 0.2 um: docs/surface_model.md section 6), and its reused film
+// then gives 1.34x Reynolds' force at 180 nm.
 TEST_CASE("a cube falling face down: its lubrication follows the squeeze film along the whole "
           "approach", "[lubrication]") {
   Shape cube = resolve_shape("cube", 100e-6);
   Params p;
   for (std::string set : {std::string("shape.name=\"cube\""), std::string("film.model=\"surface\""),
                           std::string("run.stop_at=\"D\""), std::string("release.x0_um=0"),
+                          std::string("film.reuse_fraction=0"),
                           sei_test::quat_setting(sei_test::pointing_down(sei_test::a_face_normal(cube)))})
     apply_setting(p, set);
   validate(p);
@@ -275,6 +282,7 @@ TEST_CASE("a cube falling face down: its lubrication follows the squeeze film al
   REQUIRE(run.events.B);
   auto [e1, e2] = cube_side(cube);
   const double half = 0.5 * (e2 - e1).norm(), h_L = 100e-6;
+  const Eigen::Vector3d face = sei_test::a_face_normal(cube);  // the face down, body frame
   // From B (h = h_L) to the end, at gaps a factor 1.5 apart.
   int checked = 0;
   double next = 0.7 * h_L;
@@ -282,8 +290,12 @@ TEST_CASE("a cube falling face down: its lubrication follows the squeeze film al
     if (s.attached || s.h_m > next || s.h_m < 0.1e-6) continue;
     double v_n = s.v.dot(s.x.normalized());
     // Head on, the face's pressure centre moves with the centre: while the face has not
-    // started to tilt (where the rotation's speed at the face's edge is below 2 % of v_n).
+    // started to tilt (where the rotation's speed at the face's edge is below 2 % of v_n) and
+    // is level (its edge within a tenth of the gap of its centre's height: the face-parallel
+    // closed form applies).
     if (s.omega.norm() * half > 0.02 * std::abs(v_n)) continue;
+    const double tilt = std::acos(std::clamp((s.q * face).dot(-s.x.normalized()), -1.0, 1.0));
+    if (half * std::sin(tilt) > 0.1 * s.h_m) continue;
     next = s.h_m / 1.5;
     double reynolds = rounded_square_force(s.h_m, half) * (1 - s.h_m / h_L) * (-v_n);
     double lubrication = s.normal_N[static_cast<int>(Force::lubrication)];
