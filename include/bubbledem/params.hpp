@@ -94,6 +94,7 @@ struct Params {
   double stable_duration_s = 1 * 1e-3;
   double rest_speed_m_s = 1 * 1e-6;
   double max_time_s = 2;
+  long max_steps = 10000000;
   StopAt stop_at = StopAt::rest;
 
   // Numerics.

@@ -87,6 +87,7 @@ void register_simulate_command(CLI::App& app) {
     Params p = opts->resolve();
     Shape shape = resolve_shape(p.shape, p.particle_diameter_m);
     if (*phi_deg && opts->x0_um) throw InputError("--collision-angle-deg and --x0-um exclude each other");
+    if (*phi_deg) check_collision_angle_deg(**phi_deg, "--collision-angle-deg");
     const Model m = compile(p, shape);
     RunSpec spec = run_spec(p);
     std::optional<SettledStart> start;
@@ -101,6 +102,8 @@ void register_simulate_command(CLI::App& app) {
     io::write_run(r, opts->out);
     print_summary(r, opts->out);
     write_vtk(r, shape, opts->out, *vtk);
+    if (r.end_reason == "numerical")  // its files hold the run up to the last good state
+      throw SimulationError(r.error + " (" + opts->out + "/summary.json has the last good state)");
   });
 }
 

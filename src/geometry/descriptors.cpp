@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fmt/format.h>
 #include <limits>
 
 #include "bubbledem/error.hpp"
@@ -53,7 +54,7 @@ void describe_hull(ShapeDescriptors& d, const TriangleMesh& hull) {
 
 ShapeDescriptors describe_mesh(const std::string& path, std::optional<double> diameter) {
   if (diameter && !(*diameter > 0 && std::isfinite(*diameter)))
-    throw InputError("diameter must be positive and finite, got " + std::to_string(*diameter));
+    throw InputError(fmt::format("diameter must be positive and finite, got {}", *diameter));
   const TriangleMesh mesh = load_triangle_mesh(path);
   TriangleMesh hull = to_principal_frame(convex_hull(mesh.vertices, path));
   ShapeDescriptors d;

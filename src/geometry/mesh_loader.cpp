@@ -29,7 +29,10 @@ uint64_t position_hash(const Eigen::Vector3d& p) {
 void check_file(const std::string& path) {
   namespace fs = std::filesystem;
   std::error_code ec;
-  if (!fs::exists(path, ec)) throw InputError("mesh file '" + path + "' does not exist");
+  const bool exists = fs::exists(path, ec);
+  if (ec && ec != std::errc::no_such_file_or_directory)  // e.g. a name over 255 characters
+    throw InputError("mesh file '" + path + "' cannot be opened: " + ec.message());
+  if (!exists) throw InputError("mesh file '" + path + "' does not exist");
   if (!fs::is_regular_file(path, ec)) throw InputError("mesh path '" + path + "' is not a file");
   if (fs::file_size(path, ec) == 0) throw InputError("mesh file '" + path + "' is empty");
 }
@@ -124,6 +127,9 @@ TriangleMesh load_triangle_mesh(const std::string& path) {
   for (unsigned i = 0; i < scene->mNumMeshes; ++i) builder.add(*scene->mMeshes[i]);
   TriangleMesh mesh = builder.take();
   if (mesh.vertices.empty()) throw InputError("mesh file '" + path + "' has no vertices");
+  if (mesh.triangles.empty())
+    throw InputError("mesh file '" + path + "' has no faces (only points or lines): a solid "
+                     "needs a surface of triangles or polygons");
   return mesh;
 }
 

@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fmt/format.h>
 #include <numbers>
 
 #include "bubbledem/error.hpp"
@@ -16,8 +17,7 @@ namespace {
 
 void check_diameter(double d) {
   if (!(d > 0) || !std::isfinite(d))
-    throw InputError("particle diameter must be positive and finite, got " + std::to_string(d) +
-                     " m");
+    throw InputError(fmt::format("particle diameter must be positive and finite, got {} m", d));
 }
 
 double max_radius(const std::vector<Eigen::Vector3d>& vertices) {
@@ -74,7 +74,9 @@ Shape resolve_shape(const std::string& name_or_path, double diameter_m) {
   if (name_or_path == "sphere") return make_sphere(diameter_m);
   const std::string shipped = geometry::shipped_shape_path(name_or_path);
   if (!shipped.empty()) return load_mesh_shape(shipped, diameter_m);
-  if (std::filesystem::exists(name_or_path)) return load_mesh_shape(name_or_path, diameter_m);
+  std::error_code ec;  // a path that cannot even be looked up (too long) is the loader's to report
+  if (std::filesystem::exists(name_or_path, ec) || (ec && ec != std::errc::no_such_file_or_directory))
+    return load_mesh_shape(name_or_path, diameter_m);
   throw InputError("unknown shape '" + name_or_path +
                    "': not \"sphere\", a shipped mesh (" + join(geometry::shipped_shape_names()) +
                    ") or an existing mesh file");

@@ -23,7 +23,8 @@ std::string shipped_shape_path(const std::string& name) {
   if (name.empty() || name.find('/') != std::string::npos || name.find('.') != std::string::npos)
     return "";
   const fs::path p = fs::path(asset_dir()) / (name + ".obj");
-  return fs::is_regular_file(p) ? p.string() : "";
+  std::error_code ec;  // a name too long for a file is no shipped shape
+  return fs::is_regular_file(p, ec) ? p.string() : "";
 }
 
 }  // namespace bubbledem::geometry

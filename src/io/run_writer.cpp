@@ -73,6 +73,7 @@ nlohmann::json trajectory_summary(const TrajectoryResult& r) {
   j["shape"] = r.shape_name;
   j["captured"] = r.captured;
   j["end_reason"] = r.end_reason;
+  if (!r.error.empty()) j["error"] = r.error;
   j["collision_angle_deg"] = opt(r.collision_angle_deg());
   j["speed_at_collision_mm_s"] = event_speed(e.C);
   j["terminal_velocity_mm_s"] = r.terminal_velocity_m_s * 1e3;

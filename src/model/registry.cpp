@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fmt/format.h>
 #include <limits>
 #include <cstdio>
 #include <cstdlib>
@@ -43,7 +44,7 @@ double read_number(const toml::node& n, const std::string& key, const InputSourc
   if (!v || n.is_boolean() || n.is_string()) bad(where, key, "expected a number");
   if (!std::isfinite(*v))
     bad(where, key, "must be a finite number" + (range.empty() ? "" : " in " + range) +
-                        ", got " + std::to_string(*v));
+                        ", got " + fmt::format("{}", *v));
   return *v;
 }
 
@@ -62,7 +63,7 @@ Key number(std::string name, std::string unit, double Params::*field, double sca
   k.read = [=](Params& p, const toml::node& n, const InputSource& where) {
     double v = read_number(n, name, where, r.text());
     if (!r.contains(v))
-      bad(where, name, "value " + std::to_string(v) + " is outside the allowed range " + r.text());
+      bad(where, name, fmt::format("value {} is outside the allowed range {}", v, r.text()));
     p.*field = v * scale;
   };
   k.write = [=](const Params& p) { return nlohmann::json(in_unit(p.*field, scale)); };
@@ -79,7 +80,7 @@ Key optional_number(std::string name, std::string unit, std::optional<double> Pa
     }
     double v = read_number(n, name, where);
     if (!r.contains(v))
-      bad(where, name, "value " + std::to_string(v) + " is outside the allowed range " + r.text());
+      bad(where, name, fmt::format("value {} is outside the allowed range {}", v, r.text()));
     p.*field = v * scale;
   };
   k.write = [=](const Params& p) {
@@ -151,6 +152,19 @@ Key posture_key() {
     p.posture = static_cast<int>(*v);
   };
   k.write = [](const Params& p) { return nlohmann::json(p.posture); };
+  return k;
+}
+
+Key max_steps_key() {
+  Key k{"run.max_steps", "", "[1, 10^12]", "step budget: a run that takes this many steps ends (step_limit)",
+        nullptr, nullptr};
+  k.read = [](Params& p, const toml::node& n, const InputSource& where) {
+    auto v = n.value<int64_t>();
+    if (!n.is_integer() || !v || *v < 1 || *v > 1000000000000)
+      bad(where, "run.max_steps", "expected an integer from 1 to 10^12");
+    p.max_steps = static_cast<long>(*v);
+  };
+  k.write = [](const Params& p) { return nlohmann::json(p.max_steps); };
   return k;
 }
 
@@ -286,6 +300,7 @@ std::vector<Key> build() {
                      "an attached particle slower than this is at rest (end)"));
   v.push_back(number("run.max_time_s", "s", &P::max_time_s, 1, kPositive,
                      "simulated-time limit"));
+  v.push_back(max_steps_key());
   v.push_back(choice("run.stop_at", &P::stop_at,
                      {{"rest", StopAt::rest}, {"E", StopAt::stable_tpcl}, {"D", StopAt::rupture}},
                      "end the run at rest (docs/model.md section 5), or early at event E or D"));

@@ -4,6 +4,7 @@
 #include <LinearMath/btTransformUtil.h>
 
 #include <Eigen/Cholesky>
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -90,7 +91,8 @@ ForceAssembly stage_forces(const Model& m, State& s, const ParticleState& p, con
   return a;
 }
 
-// Stage "step size": fixed, or the largest step the adaptive limits allow.
+// Stage "step size": fixed, or the largest step the adaptive limits allow (before
+// numerics.min_dt_s: with_floor).
 double stage_step_size(const Model& m, const State& s, const ParticleState& p,
                        const ForceAssembly& a) {
   if (m.params.mode == StepMode::fixed) return m.params.fixed_dt_s;
@@ -135,6 +137,22 @@ void stage_contact(const Model& m, State& s) {
   double alpha_old = s.film.alpha_rad;
   s.film.alpha_rad = s.film.attached ? forces::central_angle_rad(d.h_crit - s.gap.h_m, d.R) : 0;
   s.alpha_rate_rad_s = s.dt_s > 0 ? (s.film.alpha_rad - alpha_old) / s.dt_s : 0;
+}
+
+double with_floor(const Params& p, double dt) {
+  return p.mode == StepMode::adaptive ? std::max(dt, p.min_dt_s) : dt;
+}
+
+// A collapse: the adaptive limits want less than numerics.min_dt_s, step after step.
+void count_collapse(const Params& p, double wanted_dt, State& s) {
+  const bool at_min = p.mode == StepMode::adaptive && wanted_dt < p.min_dt_s;
+  s.steps_at_min_dt = at_min ? s.steps_at_min_dt + 1 : 0;
+  if (s.steps_at_min_dt < kCollapseAfterSteps) return;
+  std::ostringstream msg;
+  msg << "the step size collapsed: " << s.steps_at_min_dt
+      << " consecutive steps at numerics.min_dt_s = " << p.min_dt_s << " s (gap h = " << s.gap.h_m
+      << " m)";
+  throw SimulationError(msg.str());
 }
 
 std::unique_ptr<GapQuery> make_gap_query(const Model& m) {
@@ -186,8 +204,21 @@ void step(const Model& m, State& s) {
   const Vec6 u = velocity_of(p);
   const Mat6 M = mass_matrix(m, s);
   ForceAssembly a = stage_forces(m, s, p, M);
-  s.dt_s = stage_step_size(m, s, p, a);
+  double wanted = stage_step_size(m, s, p, a);
+  s.dt_s = with_floor(m.params, wanted);
   Vec6 u_new = stage_velocity(m, s, a, M, u);
+  for (int redo = 0; redo < kMaxRedos && m.params.mode == StepMode::adaptive; ++redo) {
+    const ParticleState end{p.x, u_new.head<3>(), u_new.tail<3>()};
+    const double allowed = stage_step_size(m, s, end, a);
+    if (s.dt_s <= kRedoWhenOver * allowed || s.dt_s <= m.params.min_dt_s) break;
+    wanted = allowed;
+    s.dt_s = with_floor(m.params, wanted);
+    u_new = stage_velocity(m, s, a, M, u);
+  }
+  count_collapse(m.params, wanted, s);
+  check_step_honoured(m.params, m.derived, s.film.attached, s.gap.h_m, a.J.dot(u_new),
+                      u_new.head<3>().norm(), s.dt_s);
+  check_speed(m.params, m.derived, u_new.head<3>().norm());
   stage_pose(s, u_new);
   s.t_s += s.dt_s;
   ++s.steps;

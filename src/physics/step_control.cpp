@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fmt/format.h>
+
+#include "bubbledem/error.hpp"
 
 namespace bubbledem {
 
@@ -23,7 +26,36 @@ double adaptive_dt(const Params& p, const Derived& d, const ForceAssembly& a, bo
     double c_n = a.J * (a.C + a.C_drag) * a.J.transpose();
     dt = std::min(dt, 0.1 * std::max(c_n / k, std::sqrt(d.mass_kg / k)));
   }
-  return std::max(dt, p.min_dt_s);
+  return dt;
+}
+
+void check_step_honoured(const Params& p, const Derived& d, bool attached, double h_m,
+                         double v_n_new_m_s, double speed_new_m_s, double dt_s) {
+  const char* setting = p.mode == StepMode::fixed ? "numerics.fixed_dt_s" : "numerics.min_dt_s";
+  const double setting_s = p.mode == StepMode::fixed ? p.fixed_dt_s : p.min_dt_s;
+  const double approach = dt_s * std::max(-v_n_new_m_s, 0.0);
+  const double allowed = std::max(0.5 * (h_m - d.h_crit), 0.01 * d.h_crit);
+  if (!attached && approach > allowed)
+    throw SimulationError(fmt::format(
+        "a step of {:g} s closes {:g} m of the gap {:g} m (at most {:g} m allowed): {} = {:g} s "
+        "cannot be honoured; make it smaller{}",
+        dt_s, approach, h_m, allowed, setting, setting_s,
+        p.mode == StepMode::fixed ? " or use numerics.mode = \"adaptive\"" : ""));
+  if (speed_new_m_s * dt_s > d.R)
+    throw SimulationError(fmt::format(
+        "a step of {:g} s moves the particle {:g} m, more than its radius {:g} m: {} = {:g} s "
+        "cannot be honoured; make it smaller",
+        dt_s, speed_new_m_s * dt_s, d.R, setting, setting_s));
+}
+
+void check_speed(const Params& p, const Derived& d, double speed_m_s) {
+  const double stokes = 2.0 / 9 * std::abs(p.particle_density_kg_m3 - p.liquid_density_kg_m3) *
+                        p.gravity_m_s2 * d.R * d.R / p.viscosity_Pa_s;
+  const double bound = 1000 * std::max(stokes, 1e-3);
+  if (speed_m_s > bound)
+    throw SimulationError(fmt::format(
+        "runaway: the particle's speed {:g} m/s exceeds 1000 x its Stokes settling speed "
+        "({:g} m/s)", speed_m_s, bound));
 }
 
 }  // namespace bubbledem

@@ -7,7 +7,8 @@
 //  - attached: |d alpha/dt| dt <= max_alpha_change_rad (resolves the TPCL transient);
 //  - explicit surface forces: dt <= 0.1 max(c_n / k, sqrt(m / k)), k = |dF/dh|, c_n the
 //    normal damping (their growth time, overdamped or inertial).
-// Stiff velocity-linear terms need no limit: they are implicit (force_model.hpp).
+// Stiff velocity-linear terms need no limit: they are implicit (force_model.hpp). The limits
+// are taken at the start velocity and checked at the end one (kRedoWhenOver).
 #include "bubbledem/params.hpp"
 #include "bubbledem/physics/force_model.hpp"
 
@@ -17,7 +18,30 @@ struct StepLimits {
   double speed_m_s, omega_rad_s, v_n_m_s, h_m, alpha_rate_rad_s;
 };
 
+// The largest step the limits allow (the caller keeps it at least numerics.min_dt_s).
 double adaptive_dt(const Params& p, const Derived& d, const ForceAssembly& a, bool attached,
                    const StepLimits& s);
+
+// A step is redone (adaptive mode) when its end velocity allows less than half of it: the
+// start velocity's limits miss what the step itself does (from rest under a large
+// numerics.max_dt_s, or under a huge force). Ordinary steps, whose velocity changes little,
+// are never redone.
+constexpr double kRedoWhenOver = 2;
+constexpr int kMaxRedos = 30;
+
+// After the step, whatever the mode and bounds: a free particle's approach to the bubble in one
+// step, dt max(-v_n', 0), must stay within half the gap left before rupture (at least 1 % of
+// h_crit), and a step must not move it farther than its own radius. Throws SimulationError
+// naming the setting that cannot be honoured.
+void check_step_honoured(const Params& p, const Derived& d, bool attached, double h_m,
+                         double v_n_new_m_s, double speed_new_m_s, double dt_s);
+
+// A step-size collapse: this many consecutive adaptive steps at numerics.min_dt_s (1 ms of
+// simulated time at the default 1e-9 s) end the run as numerical.
+constexpr long kCollapseAfterSteps = 1000000;
+
+// A runaway: a speed above 1000 x the particle's Stokes settling speed (at least 1 mm/s).
+// Throws SimulationError.
+void check_speed(const Params& p, const Derived& d, double speed_m_s);
 
 }  // namespace bubbledem

@@ -18,6 +18,12 @@ double angle_at(const Model& m, const SettledStart& start, double x0_m) {
 
 }  // namespace
 
+void check_collision_angle_deg(double phi_deg, const std::string& where) {
+  if (std::isfinite(phi_deg) && phi_deg >= 0 && phi_deg <= 90) return;
+  throw InputError(fmt::format("{} = {}: a collision angle must be a number of degrees from 0 to "
+                               "90 (measured from the bubble's top)", where, phi_deg));
+}
+
 OffsetForAngle find_offset_for_angle(const Model& m, double target_deg, const SettledStart& start) {
   const Params& p = m.params;
   double lo = 0, hi = p.bubble_radius_m + m.circumscribed_radius_m();

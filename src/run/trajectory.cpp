@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <fmt/format.h>
 
+#include "bubbledem/error.hpp"
 #include "bubbledem/physics/step.hpp"
 #include "run/stage_detector.hpp"
 
@@ -38,8 +40,11 @@ std::optional<std::string> end_reason(const Model& m, StopAt stop_at, const Stat
     if (at_rest && det.events().E) return "rest";
   } else if (s.x.z() < -(p.bubble_radius_m + 2 * m.derived.R)) {
     return "passed";
+  } else if (s.x.z() > p.release_height_bubble_radii * p.bubble_radius_m + 2 * m.derived.R) {
+    return "rose";  // lighter than the liquid: it never reaches the bubble
   }
   if (st.t_s >= p.max_time_s) return "time_limit";
+  if (st.steps >= p.max_steps) return "step_limit";
   return std::nullopt;
 }
 
@@ -97,7 +102,9 @@ SettledStart settle_freely(const Model& m) {
   SettledStart out;
   out.samples.push_back(sample_of(st));
   double next_sample = p.sample_interval_s;
-  while (st.particle().x.z() > z_stop && st.t_s < p.max_time_s) {
+  const double z_rose = p.release_height_bubble_radii * p.bubble_radius_m + 2 * m.derived.R;
+  while (st.particle().x.z() > z_stop && st.particle().x.z() < z_rose && st.t_s < p.max_time_s &&
+         st.steps < p.max_steps) {
     step(m, st);
     Sample s = sample_of(st);
     out.max_speed_m_s = std::max(out.max_speed_m_s, s.speed());
@@ -125,9 +132,19 @@ TrajectoryResult run_trajectory(const Model& m, const RunSpec& spec, const Progr
   double next_sample = (std::floor(st.t_s / p.sample_interval_s) + 1) * p.sample_interval_s;
   double next_progress = 0.05;
   std::optional<std::string> reason;
+  Sample last_good = sample_of(st);
   while (!reason) {
-    step(m, st);
+    try {
+      step(m, st);
+    } catch (const SimulationError& e) {
+      det.finish(last_good);
+      r.error = fmt::format("after step {} (t = {:g} s, the last good state): {}", st.steps,
+                            last_good.t_s, e.what());
+      reason = "numerical";
+      break;
+    }
     Sample s = sample_of(st);
+    last_good = s;
     det.observe(s, st.alpha_rate_rad_s, st.ruptured_this_step);
     r.max_speed_m_s = std::max(r.max_speed_m_s, s.speed());
     decimate(r.samples, s, p.sample_interval_s, next_sample);

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <optional>
 #include <set>
@@ -64,6 +65,11 @@ void apply_base(Params& p, const toml::table& t, const std::string& prefix, cons
   }
 }
 
+// A study file is a few kilobytes; one of megabytes is a mistake (a generated list gone wrong),
+// refused before the parser spends seconds and hundreds of megabytes on it.
+constexpr std::uintmax_t kMaxStudyFileBytes = 1 << 20;
+constexpr size_t kMaxAxisValues = 10000;
+
 const toml::array& nonempty_array(const toml::table& st, const std::string& key,
                                   const std::string& file, const std::string& what) {
   const toml::node* n = st.get(key);
@@ -71,6 +77,8 @@ const toml::array& nonempty_array(const toml::table& st, const std::string& key,
   const toml::array* a = n->as_array();
   if (!a) bad(file, *n, "study." + key, "expected a list of " + what);
   if (a->empty()) bad(file, *n, "study." + key, "the list is empty; give at least one of " + what);
+  if (a->size() > kMaxAxisValues)
+    bad(file, *n, "study." + key, fmt::format("{} values; an axis takes at most {}", a->size(), kMaxAxisValues));
   return *a;
 }
 
@@ -171,12 +179,24 @@ std::vector<CollisionRun> collision_runs(const toml::table& st, const std::strin
     if (!shape || !theta || !phi)
       bad(file, e, "study.collision_runs",
           "each needs shape (string), theta_deg and collision_angle_deg (numbers)");
+    if (!(*theta > 0 && *theta < 180))
+      bad(file, *t->get("theta_deg"), "study.collision_runs.theta_deg",
+          fmt::format("{} is outside (0, 180) deg", *theta));
+    if (!(*phi >= 0 && *phi <= 90))
+      bad(file, *t->get("collision_angle_deg"), "study.collision_runs.collision_angle_deg",
+          fmt::format("{} is outside 0..90 deg (measured from the bubble's top)", *phi));
     out.push_back({*shape, *theta, *phi});
   }
   return out;
 }
 
 toml::table parse_file(const std::string& path) {
+  std::error_code ec;
+  const std::uintmax_t bytes = std::filesystem::file_size(path, ec);
+  if (!ec && bytes > kMaxStudyFileBytes)
+    throw InputError(fmt::format("{}: the study file has {} bytes; study files over {} bytes are "
+                                 "refused (an axis takes at most {} values)",
+                                 path, bytes, kMaxStudyFileBytes, kMaxAxisValues));
   std::ifstream in(path);
   if (!in) throw InputError(path + ": cannot open the study file");
   try {

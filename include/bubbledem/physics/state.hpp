@@ -24,6 +24,7 @@ struct State {
   double t_s = 0;
   double dt_s = 0;  // the last step's
   long steps = 0;
+  long steps_at_min_dt = 0;  // adaptive: consecutive steps at numerics.min_dt_s
   Gap gap;
   FilmState film;
   double alpha_rate_rad_s = 0;  // over the last step

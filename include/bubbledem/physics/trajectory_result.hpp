@@ -34,7 +34,9 @@ struct TrajectoryResult {
   std::vector<Sample> samples;  // decimated, plus one row at every event, in time order
   Events events;
   bool captured = false;
-  std::string end_reason;  // "rest" | "passed" | "time_limit" | "E" | "D"
+  // "rest" | "passed" | "rose" | "time_limit" | "step_limit" | "E" | "D" | "numerical"
+  std::string end_reason;
+  std::string error;  // end_reason "numerical": what failed, at which step and time
   double terminal_velocity_m_s = 0;  // the largest speed before B
   double max_speed_m_s = 0;          // the largest speed over the whole run
   long steps = 0;
