@@ -216,9 +216,9 @@ void step(const Model& m, State& s) {
     u_new = stage_velocity(m, s, a, M, u);
   }
   count_collapse(m.params, wanted, s);
+  check_speed(m.params, m.derived, u_new.head<3>().norm());
   check_step_honoured(m.params, m.derived, s.film.attached, s.gap.h_m, a.J.dot(u_new),
                       u_new.head<3>().norm(), s.dt_s);
-  check_speed(m.params, m.derived, u_new.head<3>().norm());
   stage_pose(s, u_new);
   s.t_s += s.dt_s;
   ++s.steps;

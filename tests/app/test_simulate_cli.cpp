@@ -73,9 +73,18 @@ TEST_CASE("simulate rejects bad input and leaves no output", "[cli]") {
   expect_rejected("--shape " + empty.string(), empty.string());
 }
 
-TEST_CASE("a non-finite state stops the run naming the time and step", "[cli]") {
-  expect_rejected("--set chemistry.hamaker_J=1e300", "non-finite");
-  expect_rejected("--set chemistry.hamaker_J=1e300", "step 1");
+// A Hamaker constant of 1e300 J: the first step's speed is ~1e291 m/s (finite, a runaway).
+// The run ends as "numerical" with its last good state (the release), exit status 3.
+TEST_CASE("a runaway state stops the run naming the time and step", "[cli]") {
+  fs::path out = fresh_dir("runaway");
+  Run r = run_cli("simulate --set chemistry.hamaker_J=1e300 --out " + out.string());
+  INFO(r.output);
+  CHECK(r.code == 3);
+  CHECK_THAT(r.output, Contains("after step 0 (t = 0 s, the last good state): runaway"));
+  nlohmann::json s = nlohmann::json::parse(std::ifstream(out / "summary.json"));
+  CHECK(s["end_reason"] == "numerical");
+  CHECK(s["steps"] == 0);
+  fs::remove_all(out);
 }
 
 TEST_CASE("config --defaults lists every key with unit and range", "[cli]") {
