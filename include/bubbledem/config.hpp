@@ -2,10 +2,12 @@
 // Experiment files (TOML) and --set overrides: every key has a unit in its name, a default,
 // an allowed range and a description; unknown keys are rejected with the nearest valid one.
 #include <cstdint>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <toml++/toml.h>
+#include <utility>
 #include <variant>
 #include <vector>
 
@@ -38,6 +40,24 @@ void apply_experiment_file(Params& p, const std::string& path);
 void apply_setting(Params& p, const std::string& assignment);
 // Cross-key checks that no single key can make (run after all settings are applied).
 void validate(const Params& p);
+
+// What a command line or a script gives for one run, applied over the defaults in this
+// order: the experiment file, the shortcuts (shape, theta_deg, x0_um, posture), the
+// "key=value" assignments (--set), then the typed settings. A shortcut or typed setting that
+// is refused names itself as the command line's option would ("--theta-deg", "--set key").
+struct RunInputs {
+  std::string experiment;  // "": none
+  std::string shape;       // "": keep shape.name
+  std::optional<double> theta_deg, x0_um;
+  std::optional<std::int64_t> posture;
+  std::vector<std::string> assignments;                           // "key=value", TOML syntax
+  // Typed values (Python's settings): a TOML scalar or array, as a file would hold it.
+  std::vector<std::pair<std::string, std::shared_ptr<const toml::node>>> settings;
+};
+// Resolves, validates and fills the chemistry (resolve_chemistry). theta_deg at a row of
+// Table 2 (35.6, 55.4, 85.7) takes that row's chemistry, dropping an earlier one. Throws
+// InputError.
+Params resolve_run_inputs(const RunInputs& in);
 
 // The resolved parameter set: a JSON object keyed by the config keys, and the same as an
 // experiment file that repeats the run.

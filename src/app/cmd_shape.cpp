@@ -13,7 +13,7 @@
 #include "bubbledem/error.hpp"
 #include "bubbledem/geometry/descriptors.hpp"
 #include "bubbledem/geometry/postures.hpp"
-#include "bubbledem/geometry/shape_library.hpp"
+#include "bubbledem/io/shape_json.hpp"
 
 namespace bubbledem::app {
 namespace {
@@ -26,11 +26,6 @@ struct ShapeOptions {
   bool json = false;
   bool postures = false;
 };
-
-std::string mesh_path(const std::string& arg) {
-  const std::string shipped = geo::shipped_shape_path(arg);
-  return shipped.empty() ? arg : shipped;
-}
 
 std::string fmt(const char* f, double v) {
   char buf[64];
@@ -54,29 +49,6 @@ void print_table(const std::vector<geo::ShapeDescriptors>& rows, const std::stri
   }
 }
 
-nlohmann::json postures_json() {
-  nlohmann::json list = nlohmann::json::array();
-  const auto qs = geo::default_postures();
-  for (size_t i = 0; i < qs.size(); ++i)
-    list.push_back({{"index", i}, {"down_axis", geo::down_axis(qs[i])},
-                    {"twist_deg", geo::default_posture_twist_deg(int(i))},
-                    {"quaternion_wxyz", {qs[i].w(), qs[i].x(), qs[i].y(), qs[i].z()}}});
-  return list;
-}
-
-nlohmann::json to_json(const geo::ShapeDescriptors& d, bool with_postures) {
-  nlohmann::json j = {{"file", d.file}, {"vertices", d.vertices}, {"faces", d.faces},
-                      {"closed", d.closed}, {"convex", d.convex},
-                      {"hull_volume_ratio", nullptr}, {"volume", d.volume}, {"area", d.area},
-                      {"sphericity", d.sphericity}, {"equivalent_diameter", d.equivalent_diameter},
-                      {"principal_dimensions", {d.length, d.intermediate, d.shortest}},
-                      {"elongation", d.elongation}, {"flatness", d.flatness},
-                      {"circumscribed_radius", d.circumscribed_radius}};
-  if (!std::isnan(d.hull_volume_ratio)) j["hull_volume_ratio"] = d.hull_volume_ratio;
-  if (with_postures) j["postures"] = postures_json();
-  return j;
-}
-
 void print_postures(const geo::ShapeDescriptors& d) {
   std::printf("\npostures of %s (quaternion maps the principal body frame to the world; "
               "'down' is the body axis along world -z)\n", d.file.c_str());
@@ -92,10 +64,10 @@ void run_shape(const ShapeOptions& opt) {
   std::optional<double> diameter;
   if (opt.diameter_um != 0) diameter = opt.diameter_um;
   std::vector<geo::ShapeDescriptors> rows;
-  for (const auto& m : opt.meshes) rows.push_back(geo::describe_mesh(mesh_path(m), diameter));
+  for (const auto& m : opt.meshes) rows.push_back(geo::describe_mesh(io::mesh_path_of(m), diameter));
   if (opt.json) {
     nlohmann::json all = nlohmann::json::array();
-    for (const auto& d : rows) all.push_back(to_json(d, opt.postures));
+    for (const auto& d : rows) all.push_back(io::descriptors_json(d, opt.postures));
     std::cout << all.dump(2) << "\n";
     return;
   }

@@ -20,7 +20,7 @@ struct StudyOptions {
 void run(const StudyOptions& o) {
   study::Study s = study::load_study(o.file);  // every check before anything is written
   study::RunSettings rs{o.out, o.jobs > 0 ? o.jobs : hardware_jobs(),
-                        study::stderr_is_terminal()};
+                        study::stderr_is_terminal(), {}};
   auto t0 = std::chrono::steady_clock::now();
   study::RunTotals t = study::run_study(s, rs);
   double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

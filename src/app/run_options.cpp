@@ -1,8 +1,5 @@
 #include "app/run_options.hpp"
 
-#include <cmath>
-#include <cstdio>
-
 #include "bubbledem/config.hpp"
 
 namespace bubbledem::app {
@@ -20,22 +17,9 @@ void RunOptions::add_to(CLI::App& cmd) {
 }
 
 Params RunOptions::resolve() const {
-  Params p;
-  if (!experiment.empty()) apply_experiment_file(p, experiment);
-  if (!shape.empty()) set_key(p, "shape.name", shape, {"--shape", 0, ""});
-  if (theta_deg) {
-    set_key(p, "chemistry.contact_angle_deg", *theta_deg, {"--theta-deg", 0, ""});
-    for (double row : {35.6, 55.4, 85.7})
-      if (std::abs(*theta_deg - row) < 1e-9) {
-        p.particle_potential_V = p.hamaker_J = p.hydrophobic_constant_J = std::nullopt;
-      }
-  }
-  if (x0_um) set_key(p, "release.x0_um", *x0_um, {"--x0-um", 0, ""});
-  if (posture) set_key(p, "release.posture", std::int64_t{*posture}, {"--posture", 0, ""});
-  for (const auto& s : settings) apply_setting(p, s);
-  validate(p);
-  resolve_chemistry(p);
-  return p;
+  RunInputs in{experiment, shape, theta_deg, x0_um, std::nullopt, settings, {}};
+  if (posture) in.posture = *posture;
+  return resolve_run_inputs(in);
 }
 
 }  // namespace bubbledem::app

@@ -44,25 +44,51 @@ nlohmann::json event_speed(const std::optional<Sample>& s) {
 
 }  // namespace
 
-std::string trajectory_csv(const TrajectoryResult& r) {
+std::vector<TrajectoryColumn> trajectory_columns(const TrajectoryResult& r) {
+  using Kind = TrajectoryColumn::Kind;
+  std::vector<TrajectoryColumn> c;
+  for (const char* name : {"t_s", "x_m", "y_m", "z_m", "vx_m_s", "vy_m_s", "vz_m_s", "speed_mm_s",
+                           "wx_rad_s", "wy_rad_s", "wz_rad_s", "qw", "qx", "qy", "qz", "h_m",
+                           "alpha_deg"})
+    c.push_back({name, Kind::real, {}, {}});
+  c.push_back({"stage", Kind::integer, {}, {}});
+  c.push_back({"attached", Kind::boolean, {}, {}});
+  c.push_back({"event", Kind::text, {}, {}});
   const Params& p = r.params;
-  std::string out =
-      "t_s,x_m,y_m,z_m,vx_m_s,vy_m_s,vz_m_s,speed_mm_s,wx_rad_s,wy_rad_s,wz_rad_s,qw,qx,qy,qz,"
-      "h_m,alpha_deg,stage,attached,event";
   for (int i = 0; i < kForceCount; ++i)
-    if (p.forces_on[i]) out += std::string(",F_") + force_name(static_cast<Force>(i)) + "_N";
-  out += "\n";
+    if (p.forces_on[i])
+      c.push_back({std::string("F_") + force_name(static_cast<Force>(i)) + "_N", Kind::real, {}, {}});
+  for (auto& col : c) {
+    if (col.kind == Kind::text) col.labels.reserve(r.samples.size());
+    else col.values.reserve(r.samples.size());
+  }
   for (const auto& s : r.samples) {
-    std::string row;
+    size_t k = 0;
     for (double v : {s.t_s, s.x.x(), s.x.y(), s.x.z(), s.v.x(), s.v.y(), s.v.z(), s.speed() * 1e3,
                      s.omega.x(), s.omega.y(), s.omega.z(), s.q.w(), s.q.x(), s.q.y(), s.q.z(),
-                     s.h_m, s.alpha_rad * kRadToDeg})
-      append(row, v);
-    row += "," + std::to_string(s.stage) + "," + (s.attached ? "1" : "0") + "," +
-           event_label(r, s.t_s);
+                     s.h_m, s.alpha_rad * kRadToDeg, double(s.stage), s.attached ? 1.0 : 0.0})
+      c[k++].values.push_back(v);
+    c[k++].labels.push_back(event_label(r, s.t_s));
     for (int i = 0; i < kForceCount; ++i)
-      if (p.forces_on[i]) append(row, s.normal_N[i]);
-    out += row.substr(1) + "\n";
+      if (p.forces_on[i]) c[k++].values.push_back(s.normal_N[i]);
+  }
+  return c;
+}
+
+std::string trajectory_csv(const TrajectoryResult& r) {
+  using Kind = TrajectoryColumn::Kind;
+  const std::vector<TrajectoryColumn> columns = trajectory_columns(r);
+  std::string out;
+  for (const auto& col : columns) out += (out.empty() ? "" : ",") + col.name;
+  out += "\n";
+  for (size_t row = 0; row < r.samples.size(); ++row) {
+    std::string line;
+    for (const auto& col : columns) {
+      if (col.kind == Kind::real) append(line, col.values[row]);
+      else if (col.kind == Kind::text) line += "," + col.labels[row];
+      else line += "," + std::to_string(static_cast<long>(col.values[row]));
+    }
+    out += line.substr(1) + "\n";
   }
   return out;
 }

@@ -19,9 +19,14 @@ std::string clock_text(double s) {
 
 bool stderr_is_terminal() { return ::isatty(STDERR_FILENO) == 1; }
 
-Progress::Progress(int total, int done_before, bool terminal)
+Progress::Progress(int total, int done_before, bool terminal,
+                   std::function<void(int, int)> observer)
     : total_(total), done_before_(done_before), terminal_(terminal),
-      start_(std::chrono::steady_clock::now()) {
+      observer_(std::move(observer)), start_(std::chrono::steady_clock::now()) {
+  if (observer_) {
+    observer_(done_before_, total_);
+    return;
+  }
   if (done_before_ > 0)
     spdlog::info("resuming: {} of {} cases already done (journal)", done_before_, total_);
 }
@@ -38,7 +43,9 @@ std::string Progress::status() const {
 void Progress::case_done(const std::string& what) {
   std::lock_guard<std::mutex> lock(mutex_);
   ++done_now_;
-  if (terminal_) {
+  if (observer_) {
+    observer_(done_before_ + done_now_, total_);
+  } else if (terminal_) {
     std::fprintf(stderr, "\r\033[K%s  [%s]", status().c_str(), what.c_str());
     std::fflush(stderr);
   } else {
@@ -48,7 +55,7 @@ void Progress::case_done(const std::string& what) {
 
 void Progress::finish() {
   std::lock_guard<std::mutex> lock(mutex_);
-  if (terminal_) std::fprintf(stderr, "\n");
+  if (terminal_ && !observer_) std::fprintf(stderr, "\n");
 }
 
 }  // namespace bubbledem::study

@@ -36,7 +36,7 @@ struct Context {
       : s(study), settings(rs), cases(std::move(cs)), records(cases.size()),
         runs(study.collision_runs.size()), journal(rs.out + "/journal.jsonl", study.hash),
         progress(static_cast<int>(records.size() + runs.size()),
-                 static_cast<int>(journal.done().size()), rs.terminal) {}
+                 static_cast<int>(journal.done().size()), rs.terminal, rs.on_progress) {}
 
   // Cases, then collision runs.
   std::string id(size_t i) const {

@@ -1,7 +1,9 @@
 #pragma once
 // Progress of a study on stderr: on a terminal one line redrawn in place (cases done of
-// total, elapsed, estimated time left); otherwise one log line per finished case.
+// total, elapsed, estimated time left); otherwise one log line per finished case; or, given
+// an observer, a call of it instead (cases done of total), serialised.
 #include <chrono>
+#include <functional>
 #include <mutex>
 #include <string>
 
@@ -10,7 +12,8 @@ namespace bubbledem::study {
 class Progress {
  public:
   // `done_before`: cases finished by an earlier (resumed) run; they do not count for the ETA.
-  Progress(int total, int done_before, bool terminal);
+  Progress(int total, int done_before, bool terminal,
+           std::function<void(int done, int total)> observer = {});
   void case_done(const std::string& what);  // thread-safe
   void finish();
 
@@ -18,6 +21,7 @@ class Progress {
   std::string status() const;
   int total_, done_before_, done_now_ = 0;
   bool terminal_;
+  std::function<void(int, int)> observer_;
   std::chrono::steady_clock::time_point start_;
   std::mutex mutex_;
 };
