@@ -33,6 +33,8 @@ target_link_libraries(bubbledem_core PUBLIC PkgConfig::BULLET Eigen3::Eigen spdl
   nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus PRIVATE assimp::assimp Qhull::qhull_r)
 target_compile_definitions(bubbledem_core PUBLIC
   BUBBLEDEM_ASSET_DIR="${CMAKE_CURRENT_SOURCE_DIR}/assets/meshes")
+# Linked into the Python module (a shared object) as well as the programs.
+set_target_properties(bubbledem_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 file(GLOB_RECURSE BUBBLEDEM_RENDER_SOURCES CONFIGURE_DEPENDS src/render/*.cpp)
 if(BUBBLEDEM_RENDER_SOURCES)
@@ -50,6 +52,32 @@ target_link_libraries(bubbledem PRIVATE bubbledem_core CLI11::CLI11)
 if(TARGET bubbledem_render)
   target_link_libraries(bubbledem PRIVATE bubbledem_render)
 endif()
+
+# The Python module (python/, docs/python.md): Debian's pybind11 for Debian's python3, which
+# has numpy and matplotlib (not another python3 that may come first on PATH).
+if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python_EXECUTABLE /usr/bin/python3)
+endif()
+set(PYBIND11_FINDPYTHON ON)
+find_package(Python REQUIRED COMPONENTS Interpreter Development.Module)
+find_package(pybind11 CONFIG REQUIRED)
+file(GLOB BUBBLEDEM_PYTHON_SOURCES CONFIGURE_DEPENDS python/*.cpp)
+pybind11_add_module(bubbledem_python ${BUBBLEDEM_PYTHON_SOURCES})
+target_include_directories(bubbledem_python PRIVATE src .)
+target_compile_options(bubbledem_python PRIVATE -Wall -Wextra -Wpedantic)
+target_link_libraries(bubbledem_python PRIVATE bubbledem_core)
+set(BUBBLEDEM_PYTHON_DIR ${CMAKE_CURRENT_BINARY_DIR}/python)
+set_target_properties(bubbledem_python PROPERTIES OUTPUT_NAME bubbledem
+                      LIBRARY_OUTPUT_DIRECTORY ${BUBBLEDEM_PYTHON_DIR})
+add_custom_command(TARGET bubbledem_python POST_BUILD
+  COMMAND ${CMAKE_COMMAND} -E copy_if_different ${CMAKE_CURRENT_SOURCE_DIR}/python/bubbledem.pyi
+          ${BUBBLEDEM_PYTHON_DIR}/bubbledem.pyi)
+set(BUBBLEDEM_PYTHON_INSTALL_DIR
+    "lib/python${Python_VERSION_MAJOR}.${Python_VERSION_MINOR}/dist-packages"
+    CACHE STRING "where `cmake --install` puts the Python module, relative to the prefix")
+install(TARGETS bubbledem_python LIBRARY DESTINATION ${BUBBLEDEM_PYTHON_INSTALL_DIR}
+        COMPONENT python)
+install(FILES python/bubbledem.pyi DESTINATION ${BUBBLEDEM_PYTHON_INSTALL_DIR} COMPONENT python)
 
 file(GLOB_RECURSE BUBBLEDEM_BENCH_SOURCES CONFIGURE_DEPENDS tools/*.cpp)
 # quickhull_hull.cpp is bench_convex_hull's part (the former hull it times), not a tool.
@@ -80,6 +108,19 @@ target_compile_definitions(bubbledem_tests PRIVATE
   BUBBLEDEM_MAKE_GRAIN="$<TARGET_FILE:make_grain>"
   BUBBLEDEM_GRAIN_CACHE="${CMAKE_CURRENT_BINARY_DIR}/test_grains")
 add_dependencies(bubbledem_tests bubbledem make_grain)
+# The Python module's tests and the worked example (tests/python/, examples/).
+file(GLOB BUBBLEDEM_PYTHON_TESTS CONFIGURE_DEPENDS tests/python/test_*.py)
+foreach(py_test ${BUBBLEDEM_PYTHON_TESTS})
+  get_filename_component(py_name ${py_test} NAME_WE)
+  add_test(NAME "python: ${py_name}" COMMAND ${Python_EXECUTABLE} ${py_test})
+  set_tests_properties("python: ${py_name}" PROPERTIES ENVIRONMENT
+    "PYTHONPATH=${BUBBLEDEM_PYTHON_DIR};BUBBLEDEM_BINARY=$<TARGET_FILE:bubbledem>;BUBBLEDEM_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR};MPLBACKEND=Agg")
+endforeach()
+add_test(NAME "python: examples/sweep_x0.py (the worked example of docs/python.md)"
+         COMMAND ${Python_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/examples/sweep_x0.py
+                 --out ${CMAKE_CURRENT_BINARY_DIR}/python_example)
+set_tests_properties("python: examples/sweep_x0.py (the worked example of docs/python.md)"
+  PROPERTIES ENVIRONMENT "PYTHONPATH=${BUBBLEDEM_PYTHON_DIR};MPLBACKEND=Agg")
 catch_discover_tests(bubbledem_tests)
 # The source tree's layers and file sizes (tools/check_layers.py).
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
