@@ -2,8 +2,9 @@
 """The layers of the source tree (DESIGN.md, README "Layout"), checked from the #include lines.
 
 Each layer may include only itself and the layers below it:
-  base < model < geometry < physics < io < run < study < render < app
-(render reads run directories and draws: above io and run). A header
+  base < model < geometry < physics < io < run < study < render < app, python
+(render reads run directories and draws: above io and run; app, the command line, and
+python/, the Python module, are both on top and include neither the other). A header
 under include/bubbledem/ must include only public headers (bubbledem/...), so that a user of
 the library needs no src/ path. Also: no source file over 400 lines and no function over 60
 (a function is counted from its first line at column 0 to its closing brace at column 0),
@@ -15,7 +16,9 @@ import os
 import re
 import sys
 
-ORDER = ["base", "model", "geometry", "physics", "io", "run", "study", "render", "app"]
+ORDER = ["base", "model", "geometry", "physics", "io", "run", "study", "render", "app", "python"]
+# Layers at the same height: neither may include the other.
+SIBLINGS = {("app", "python"), ("python", "app")}
 # Public headers at include/bubbledem/ itself belong to these layers.
 TOP = {"error.hpp": "base", "config.hpp": "model", "params.hpp": "model", "shape.hpp": "geometry"}
 MAX_LINES = 400
@@ -59,6 +62,8 @@ def layer_of_include(path):
 
 def layer_of_file(rel):
     parts = rel.split("/")
+    if parts[0] == "python":
+        return "python"
     if parts[0] == "include":
         return TOP.get(parts[2]) if len(parts) == 3 else parts[2]
     return parts[1]
@@ -67,7 +72,7 @@ def layer_of_file(rel):
 def main():
     root = sys.argv[1] if len(sys.argv) > 1 else os.path.join(os.path.dirname(__file__), "..")
     problems = []
-    for top in ("src", "include"):
+    for top in ("src", "include", "python"):
         for dirpath, _, names in os.walk(os.path.join(root, top)):
             for name in sorted(names):
                 if not name.endswith((".cpp", ".hpp")):
@@ -91,8 +96,9 @@ def main():
                         continue
                     if layer not in ORDER:
                         problems.append(f"{rel}: includes \"{inc}\" from an unknown layer")
-                    elif ORDER.index(layer) > ORDER.index(own):
-                        problems.append(f"{rel} ({own}) includes \"{inc}\" ({layer}, a layer above)")
+                    elif ORDER.index(layer) > ORDER.index(own) or (own, layer) in SIBLINGS:
+                        where = "a sibling layer" if (own, layer) in SIBLINGS else "a layer above"
+                        problems.append(f"{rel} ({own}) includes \"{inc}\" ({layer}, {where})")
     for p in problems:
         print(p)
     print(f"check_layers: {len(problems)} problem(s)" if problems else "check_layers: clean")

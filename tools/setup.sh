@@ -9,6 +9,8 @@ packages=(
   libosmesa6-dev libpng-dev
   libqhull-dev  # the convex hull (Qhull)
   python3 python3-matplotlib python3-numpy
+  python3-dev pybind11-dev python3-pybind11  # the Python module (python/, docs/python.md)
+  ffmpeg  # render --video, and ffprobe for its test
 )
 missing=()
 for p in "${packages[@]}"; do
