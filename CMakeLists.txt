@@ -114,7 +114,7 @@ foreach(py_test ${BUBBLEDEM_PYTHON_TESTS})
   get_filename_component(py_name ${py_test} NAME_WE)
   add_test(NAME "python: ${py_name}" COMMAND ${Python_EXECUTABLE} ${py_test})
   set_tests_properties("python: ${py_name}" PROPERTIES ENVIRONMENT
-    "PYTHONPATH=${BUBBLEDEM_PYTHON_DIR};BUBBLEDEM_BINARY=$<TARGET_FILE:bubbledem>;BUBBLEDEM_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR};MPLBACKEND=Agg")
+    "PYTHONPATH=${BUBBLEDEM_PYTHON_DIR};BUBBLEDEM_BINARY=$<TARGET_FILE:bubbledem>;BUBBLEDEM_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR};BUBBLEDEM_BUILD_DIR=${CMAKE_CURRENT_BINARY_DIR};CMAKE_COMMAND=${CMAKE_COMMAND};MPLBACKEND=Agg")
 endforeach()
 add_test(NAME "python: examples/sweep_x0.py (the worked example of docs/python.md)"
          COMMAND ${Python_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/examples/sweep_x0.py
