@@ -122,6 +122,18 @@ class SimulateEqualsCli(unittest.TestCase):
                     self.assertEqual(keep(a), keep(b), name)
                     self.assertEqual(len(a), len(b), name)
 
+    def test_to_pandas_has_the_columns_or_says_pandas_is_missing(self):
+        _, run = self.run_both(CASES[0])
+        try:
+            import pandas  # noqa: F401 (optional: Debian's python3-pandas)
+        except ImportError:
+            with self.assertRaisesRegex(ImportError, "pandas"):
+                run.to_pandas()
+            return
+        frame = run.to_pandas()
+        self.assertEqual(list(frame.columns), list(run.trajectory))
+        np.testing.assert_array_equal(frame["h_m"].to_numpy(), run.trajectory["h_m"])
+
     def test_the_written_experiment_repeats_the_run(self):
         out, run = self.run_both(CASES[1])
         again = bubbledem.simulate(os.path.join(out, "experiment.toml"))
