@@ -21,10 +21,14 @@ pkg_check_modules(OSMESA IMPORTED_TARGET osmesa)
 find_package(PNG)
 # Debian's Qhull (libqhull-dev): the convex hull of every shape (src/geometry/convex_hull.cpp).
 find_package(Qhull REQUIRED)
+# Debian's OpenMPI (openmpi-bin, libopenmpi-dev): `study --mpi`; only src/study/mpi_runner.cpp
+# includes mpi.h.
+find_package(MPI REQUIRED COMPONENTS CXX)
 
 file(GLOB_RECURSE BUBBLEDEM_SOURCES CONFIGURE_DEPENDS
   src/base/*.cpp src/model/*.cpp src/geometry/*.cpp src/physics/*.cpp src/run/*.cpp src/study/*.cpp
   src/io/*.cpp)
+list(FILTER BUBBLEDEM_SOURCES EXCLUDE REGEX "/src/study/mpi_runner\\.cpp$")
 add_library(bubbledem_core ${BUBBLEDEM_SOURCES})
 target_include_directories(bubbledem_core PUBLIC include PRIVATE src)
 # -Wno-restrict: GCC 12 false positive in std::string concatenation (GCC bug 105329).
@@ -33,6 +37,12 @@ target_link_libraries(bubbledem_core PUBLIC PkgConfig::BULLET Eigen3::Eigen spdl
   nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus PRIVATE assimp::assimp Qhull::qhull_r)
 target_compile_definitions(bubbledem_core PUBLIC
   BUBBLEDEM_ASSET_DIR="${CMAKE_CURRENT_SOURCE_DIR}/assets/meshes")
+
+# `study --mpi` (study_runner.hpp): its own library, so that only it sees mpi.h and MPI's flags.
+add_library(bubbledem_mpi src/study/mpi_runner.cpp)
+target_include_directories(bubbledem_mpi PRIVATE src)
+target_compile_options(bubbledem_mpi PRIVATE -Wall -Wextra -Wpedantic -Wno-restrict)
+target_link_libraries(bubbledem_mpi PUBLIC bubbledem_core PRIVATE MPI::MPI_CXX)
 
 file(GLOB_RECURSE BUBBLEDEM_RENDER_SOURCES CONFIGURE_DEPENDS src/render/*.cpp)
 if(BUBBLEDEM_RENDER_SOURCES)
@@ -46,7 +56,7 @@ file(GLOB_RECURSE BUBBLEDEM_APP_SOURCES CONFIGURE_DEPENDS src/app/*.cpp)
 add_executable(bubbledem ${BUBBLEDEM_APP_SOURCES})
 target_include_directories(bubbledem PRIVATE src)
 target_compile_options(bubbledem PRIVATE -Wall -Wextra -Wpedantic)
-target_link_libraries(bubbledem PRIVATE bubbledem_core CLI11::CLI11)
+target_link_libraries(bubbledem PRIVATE bubbledem_mpi bubbledem_core CLI11::CLI11)
 if(TARGET bubbledem_render)
   target_link_libraries(bubbledem PRIVATE bubbledem_render)
 endif()
@@ -78,6 +88,7 @@ target_compile_definitions(bubbledem_tests PRIVATE
   BUBBLEDEM_BINARY="$<TARGET_FILE:bubbledem>"
   BUBBLEDEM_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
   BUBBLEDEM_MAKE_GRAIN="$<TARGET_FILE:make_grain>"
+  BUBBLEDEM_MPIEXEC="${MPIEXEC_EXECUTABLE}"
   BUBBLEDEM_GRAIN_CACHE="${CMAKE_CURRENT_BINARY_DIR}/test_grains")
 add_dependencies(bubbledem_tests bubbledem make_grain)
 catch_discover_tests(bubbledem_tests)
@@ -86,3 +97,9 @@ find_package(Python3 REQUIRED COMPONENTS Interpreter)
 add_test(NAME "layout: includes go down the layers; no file over 400 lines, no function over 60"
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_layers.py
                  ${CMAKE_CURRENT_SOURCE_DIR})
+# A real single-node Slurm (slurm-wlm, munge; root): the array job and the merge job that
+# `study --slurm-script` writes give one machine's files. Skipped (77) where it cannot run.
+add_test(NAME "study slurm: an array job of 3 shards, one requeued, and the merge job give one machine's files"
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/slurm/run_slurm_test.sh $<TARGET_FILE:bubbledem>)
+set_tests_properties("study slurm: an array job of 3 shards, one requeued, and the merge job give one machine's files"
+                     PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900 RESOURCE_LOCK slurm)

@@ -8,6 +8,8 @@ packages=(
   libtomlplusplus-dev libcli11-dev nlohmann-json3-dev catch2
   libosmesa6-dev libpng-dev
   libqhull-dev  # the convex hull (Qhull)
+  openmpi-bin libopenmpi-dev  # `study --mpi` (mpirun)
+  slurm-wlm munge  # the Slurm test: a single-node slurmctld + slurmd (daemons not enabled)
   python3 python3-matplotlib python3-numpy
 )
 missing=()

@@ -10,6 +10,8 @@ void register_shape_command(CLI::App& app);
 void register_critical_command(CLI::App& app);
 void register_capture_map_command(CLI::App& app);
 void register_study_command(CLI::App& app);
+// `study merge`, `study status` under the study command (cmd_study_shards.cpp).
+void register_study_shard_commands(CLI::App& study);
 void register_render_command(CLI::App& app);
 
 }  // namespace bubbledem::app

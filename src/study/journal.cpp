@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <chrono>
 #include <fstream>
 #include <sstream>
 #include <vector>
@@ -23,31 +24,56 @@ std::vector<std::string> read_lines(const std::string& path) {
   return lines;
 }
 
-nlohmann::json header(const std::string& hash) {
-  return {{"bubbledem_journal", 1}, {"study_hash", hash}};
+double now_s() {
+  auto t = std::chrono::system_clock::now().time_since_epoch();
+  return std::chrono::duration_cast<std::chrono::milliseconds>(t).count() / 1000.0;
 }
 
 }  // namespace
 
-Journal::Journal(const std::string& path, const std::string& study_hash) : path_(path) {
+nlohmann::json journal_header(const std::string& study_hash, const std::string& shard) {
+  nlohmann::json h = {{"bubbledem_journal", 1}, {"study_hash", study_hash}};
+  if (shard != "0/1") h["shard"] = shard;
+  return h;
+}
+
+JournalContents read_journal(const std::string& path) {
   std::vector<std::string> lines = read_lines(path);
-  std::string kept = header(study_hash).dump() + "\n";
+  JournalContents c;
   for (size_t i = 0; i < lines.size(); ++i) {
     nlohmann::json j = nlohmann::json::parse(lines[i], nullptr, false);
-    if (j.is_discarded()) {
+    if (j.is_discarded() || !j.is_object()) {
       if (i + 1 == lines.size()) break;  // torn, though its newline made it
       throw InputError(path + ":" + std::to_string(i + 1) +
                        ": damaged journal line; delete the journal to start the study afresh");
     }
     if (i == 0) {
-      if (j.value("study_hash", std::string()) != study_hash)
-        throw InputError(path + ": this journal belongs to a different study (hash " +
-                         j.value("study_hash", std::string("?")) + ", this study " + study_hash +
-                         "); use another --out directory or delete the journal");
+      c.study_hash = j.value("study_hash", std::string("?"));
+      c.shard = j.value("shard", std::string("0/1"));
       continue;
     }
-    done_[j.at("id").get<std::string>()] = j.at("record");
-    kept += lines[i] + "\n";
+    if (!j.contains("id") || !j["id"].is_string() || !j.contains("record"))
+      throw InputError(path + ":" + std::to_string(i + 1) + ": a journal line without id or record");
+    c.entries.push_back({j["id"].get<std::string>(), j["record"], j.value("at", 0.0)});
+    c.lines.push_back(lines[i]);
+  }
+  return c;
+}
+
+Journal::Journal(const std::string& path, const std::string& study_hash, const std::string& shard)
+    : path_(path) {
+  JournalContents c = read_journal(path);
+  if (!c.study_hash.empty() && c.study_hash != study_hash)
+    throw InputError(path + ": this journal belongs to a different study (hash " + c.study_hash +
+                     ", this study " + study_hash +
+                     "); use another --out directory or delete the journal");
+  if (!c.study_hash.empty() && c.shard != shard)
+    throw InputError(path + ": this journal is of shard " + c.shard + ", not " + shard +
+                     "; use another --out directory for each shard");
+  std::string kept = journal_header(study_hash, shard).dump() + "\n";
+  for (size_t i = 0; i < c.entries.size(); ++i) {
+    done_[c.entries[i].id] = c.entries[i].record;
+    kept += c.lines[i] + "\n";
   }
   io::write_file_atomic(path, kept);  // without any torn tail, so appends start on a new line
   file_ = std::fopen(path.c_str(), "ab");
@@ -59,7 +85,7 @@ Journal::~Journal() {
 }
 
 void Journal::append(const std::string& id, const nlohmann::json& record) {
-  std::string line = nlohmann::json{{"id", id}, {"record", record}}.dump() + "\n";
+  std::string line = nlohmann::json{{"id", id}, {"record", record}, {"at", now_s()}}.dump() + "\n";
   std::lock_guard<std::mutex> lock(mutex_);
   if (std::fwrite(line.data(), 1, line.size(), file_) != line.size() || std::fflush(file_) != 0 ||
       ::fsync(::fileno(file_)) != 0)

@@ -104,7 +104,8 @@ TEST_CASE("study records: the journal's JSON to the typed record and back, byte 
                     : study::to_json(study::case_record_from_json(j));
     INFO(id);
     CHECK(back == j);
-    CHECK(json{{"id", id}, {"record", back}}.dump() == s.lines[i]);
+    // The line as journaled: the record, and when it was ("at", Unix seconds).
+    CHECK(json{{"id", id}, {"record", back}, {"at", e.at("at")}}.dump() == s.lines[i]);
     (run ? runs : cases) += 1;
   }
   CHECK(cases == 2);
