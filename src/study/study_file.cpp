@@ -249,6 +249,9 @@ const std::vector<AxisDefinition>& axis_definitions() {
       {"kappa0_values_1_s", "tpcl.kappa0_1_s", "kappa0_1_s", false},
       {"jump_lengths_nm", "tpcl.jump_length_nm", "jump_length_nm", false},
       {"temperatures_K", "liquid.temperature_K", "temperature_K", false},
+      // The bubble's size (the sweep, experiments/sweep.toml). Not the particle's: the
+      // shapes are resolved once, at the base particle.diameter_um.
+      {"bubble_radii_um", "bubble.radius_um", "bubble_radius_um", false},
   };
   return defs;
 }
