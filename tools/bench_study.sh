@@ -1,10 +1,12 @@
 #!/bin/bash
-# Benchmark (issue 4): the whole paper study at 1 and at 2 jobs; wall time, trajectories,
-# steps, speed-up, and a check that both runs wrote the same files.
+# Benchmark (issues 4, 18): a study at 1 and at 2 jobs (threads), and at 1 and 2 MPI ranks
+# (mpirun -np 1|2 bubbledem study FILE --mpi); wall time, trajectories, steps, speed-ups,
+# and a check that every run wrote the same files.
 #   tools/bench_study.sh [BUILD_DIR] [STUDY_FILE]
 # Defaults: build/ and experiments/paper.toml without its film_models line (the paper's
 # study under the paper's film model, 219 cases; the file's second model, "surface", is
 # timed per trajectory by tools/bench_surface.sh). Output goes to a temporary directory.
+# BENCH_ONLY=jobs or BENCH_ONLY=mpi runs one half.
 set -euo pipefail
 here="$(cd "$(dirname "$0")/.." && pwd)"
 build="${1:-$here/build}"
@@ -18,20 +20,41 @@ else
   study="$work/paper_model.toml"
   grep -v '^film_models' "$here/experiments/paper.toml" > "$study"
 fi
+mpirun=(mpirun --oversubscribe)
+[ "$(id -u)" -ne 0 ] || mpirun+=(--allow-run-as-root)
 
 declare -A wall
-for jobs in 1 2; do
-  out="$work/jobs$jobs"
+# One run: label, output directory, then the command.
+timed() {
+  local label="$1" out="$2"
+  shift 2
+  local start end line traj steps
   start=$(date +%s.%N)
-  line=$("$bin" study "$study" --out "$out" --jobs "$jobs" 2>/dev/null | head -1)
+  line=$("$@" 2>/dev/null | grep '^study ' | head -1)
   end=$(date +%s.%N)
-  wall[$jobs]=$(awk "BEGIN{print $end - $start}")
+  wall[$label]=$(awk "BEGIN{print $end - $start}")
   traj=$(echo "$line" | sed -E 's/.* ([0-9]+) trajectories.*/\1/')
   steps=$(echo "$line" | sed -E 's/.* ([0-9]+) steps.*/\1/')
-  printf "jobs %d: wall %7.2f s, %s trajectories, %s steps\n" "$jobs" "${wall[$jobs]}" "$traj" "$steps"
-done
-printf "speed-up with 2 jobs: %.2fx\n" "$(awk "BEGIN{print ${wall[1]} / ${wall[2]}}")"
-for f in study.csv summary.csv report.md study.json; do
-  cmp -s "$work/jobs1/$f" "$work/jobs2/$f" || { echo "bench_study: $f differs between 1 and 2 jobs" >&2; exit 1; }
-done
-echo "outputs identical for 1 and 2 jobs"
+  printf "%-8s wall %8.2f s, %s trajectories, %s steps\n" "$label" "${wall[$label]}" "$traj" "$steps"
+}
+same() {
+  for f in study.csv summary.csv report.md study.json; do
+    cmp -s "$work/$1/$f" "$work/$2/$f" || { echo "bench_study: $f differs between $1 and $2" >&2; exit 1; }
+  done
+}
+if [ "${BENCH_ONLY:-}" != mpi ]; then
+  for jobs in 1 2; do timed "jobs$jobs" "$work/jobs$jobs" "$bin" study "$study" --out "$work/jobs$jobs" --jobs "$jobs"; done
+  printf "speed-up with 2 jobs: %.2fx\n" "$(awk "BEGIN{print ${wall[jobs1]} / ${wall[jobs2]}}")"
+  same jobs1 jobs2
+  echo "outputs identical for 1 and 2 jobs"
+fi
+if [ "${BENCH_ONLY:-}" != jobs ]; then
+  command -v mpirun >/dev/null || { echo "bench_study: no mpirun (tools/setup.sh installs OpenMPI)" >&2; exit 2; }
+  for n in 1 2; do
+    timed "ranks$n" "$work/ranks$n" "${mpirun[@]}" -np "$n" "$bin" study "$study" --mpi --out "$work/ranks$n"
+  done
+  printf "speed-up with 2 MPI ranks: %.2fx\n" "$(awk "BEGIN{print ${wall[ranks1]} / ${wall[ranks2]}}")"
+  same ranks1 ranks2
+  [ "${BENCH_ONLY:-}" = mpi ] || same jobs1 ranks1
+  echo "outputs identical for 1 and 2 MPI ranks${BENCH_ONLY:+}$([ "${BENCH_ONLY:-}" = mpi ] || echo ' and for jobs')"
+fi
