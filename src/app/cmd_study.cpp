@@ -45,8 +45,11 @@ void write_slurm(const StudyOptions& o, const study::Study& s) {
   ss.out = o.out;
   ss.binary = std::filesystem::read_symlink("/proc/self/exe").string();
   study::write_slurm_scripts(s, ss);
-  std::printf("wrote %s/array.sbatch (%d shards), merge.sbatch and submit.sh; run %s/submit.sh\n",
-              o.slurm_dir.c_str(), ss.shards, o.slurm_dir.c_str());
+  const size_t n = study::enumerate_cases(s).size() + s.collision_runs.size();
+  std::printf("wrote %s/array.sbatch (%zu cases in %d shards, about %.0f each), merge.sbatch "
+              "and submit.sh; run %s/submit.sh\n",
+              o.slurm_dir.c_str(), n, ss.shards, static_cast<double>(n) / ss.shards,
+              o.slurm_dir.c_str());
 }
 
 void run(const StudyOptions& o) {

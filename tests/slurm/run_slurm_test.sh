@@ -19,7 +19,8 @@ fail() { echo "FAIL: $*"; for f in "$T"/job/logs/* "$T"/slurm/log/*.log; do [ -f
 "$bin" study "$study" --out "$T/one" --jobs 2 > /dev/null 2>&1 || fail "the one-machine run"
 slurm_start "$T/slurm" 2 || fail "Slurm did not start"
 "$bin" study "$study" --slurm-script "$T/job" --shards 3 --max-running 2 --time 00:10:00 \
-  --mem-per-cpu 200M || fail "--slurm-script"
+  --mem-per-cpu 200M > "$T/script.txt" || fail "--slurm-script"
+grep -q "(6 cases in 3 shards, about 2 each)" "$T/script.txt" || fail "--slurm-script: $(cat "$T/script.txt")"
 grep -q -- '--array=0-2%2' "$T/job/array.sbatch" || fail "array.sbatch has no --array=0-2%2"
 ids=$("$T/job/submit.sh") || fail "submit.sh"
 echo "$ids"

@@ -144,7 +144,7 @@ TEST_CASE_METHOD(Fixture, "study merge: a missing, doubled or foreign shard is r
   refused(" " + fs::temp_directory_path().string(), "shard.json: not found");
 }
 
-TEST_CASE_METHOD(Fixture, "study shards: a shard's journal is refused for another shard; status",
+TEST_CASE_METHOD(Fixture, "study shards: a shard's journal is refused for another shard, and study status",
                  "[study][shard]") {
   cli_test::Run r = run_cli("study " + study.string() + " --shard 2/4 --out " + (base / "1").string());
   CHECK(r.code == 2);
