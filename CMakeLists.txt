@@ -54,6 +54,8 @@ endif()
 file(GLOB_RECURSE BUBBLEDEM_BENCH_SOURCES CONFIGURE_DEPENDS tools/*.cpp)
 # quickhull_hull.cpp is bench_convex_hull's part (the former hull it times), not a tool.
 list(FILTER BUBBLEDEM_BENCH_SOURCES EXCLUDE REGEX "/tools/(bench_convex_hull|quickhull_hull)\\.cpp$")
+# tools/fuzz/: the libFuzzer harnesses, only with -DBUBBLEDEM_FUZZ=ON (tools/fuzz.sh).
+list(FILTER BUBBLEDEM_BENCH_SOURCES EXCLUDE REGEX "/tools/fuzz/")
 foreach(bench_src ${BUBBLEDEM_BENCH_SOURCES})
   get_filename_component(bench_name ${bench_src} NAME_WE)
   add_executable(${bench_name} ${bench_src})
@@ -64,12 +66,18 @@ target_compile_options(make_grain PRIVATE -ffp-contract=off)
 add_executable(bench_convex_hull tools/bench_convex_hull.cpp tools/quickhull_hull.cpp)
 target_link_libraries(bench_convex_hull PRIVATE bubbledem_core)
 
+option(BUBBLEDEM_FUZZ "libFuzzer harnesses in tools/fuzz (clang; tools/fuzz.sh)" OFF)
+if(BUBBLEDEM_FUZZ)
+  add_subdirectory(tools/fuzz)
+endif()
+
 enable_testing()
 find_package(Catch2 REQUIRED)
 include(Catch)
 file(GLOB_RECURSE BUBBLEDEM_TEST_SOURCES CONFIGURE_DEPENDS tests/*.cpp)
 add_executable(bubbledem_tests ${BUBBLEDEM_TEST_SOURCES})
-target_include_directories(bubbledem_tests PRIVATE src tests)
+# tools/fuzz: the fuzz targets' readers, which tests/fuzz replays the fuzzers' findings through.
+target_include_directories(bubbledem_tests PRIVATE src tests tools/fuzz)
 target_link_libraries(bubbledem_tests PRIVATE bubbledem_core Catch2::Catch2)
 if(TARGET bubbledem_render)
   target_link_libraries(bubbledem_tests PRIVATE bubbledem_render)
