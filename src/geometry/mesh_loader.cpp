@@ -81,6 +81,9 @@ class MeshBuilder {
     for (unsigned f = 0; f < m.mNumFaces; ++f) {
       const aiFace& face = m.mFaces[f];
       if (face.mNumIndices != 3) continue;  // points and lines bound no volume
+      for (unsigned k = 0; k < 3; ++k)
+        if (face.mIndices[k] >= m.mNumVertices)
+          throw InputError("mesh file '" + path_ + "' has a face with a vertex index out of range");
       mesh_.triangles.push_back({index[face.mIndices[0]], index[face.mIndices[1]],
                                  index[face.mIndices[2]]});
     }

@@ -66,8 +66,9 @@ RunSample parse_sample(const CsvRow& row) {
   s.speed_mm_s = row.number("speed_mm_s");
   s.h_m = row.number("h_m");
   s.alpha_deg = row.number("alpha_deg");
-  s.stage = int(row.number("stage"));
-  if (s.stage < 1 || s.stage > 5) row.fail("stage", "must be 1..5");
+  const double stage = row.number("stage");  // checked before the cast: 1e300 has no int
+  if (!(stage >= 1 && stage <= 5)) row.fail("stage", "must be 1..5");
+  s.stage = int(stage);
   s.attached = row.number("attached") != 0;
   s.event = row.text("event");
   return s;
@@ -76,7 +77,9 @@ RunSample parse_sample(const CsvRow& row) {
 std::map<std::string, size_t> header_columns(const std::string& file, const std::string& line) {
   std::map<std::string, size_t> cols;
   const auto names = split(line);
-  for (size_t i = 0; i < names.size(); ++i) cols[names[i]] = i;
+  for (size_t i = 0; i < names.size(); ++i)
+    if (!cols.emplace(names[i], i).second)
+      throw InputError(file + ":1: column '" + names[i] + "' appears twice in the header");
   for (const auto& need : required_trajectory_columns())
     if (!cols.count(need))
       throw InputError(file + ":1: the header lacks column '" + need +

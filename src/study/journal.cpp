@@ -23,6 +23,13 @@ std::vector<std::string> read_lines(const std::string& path) {
   return lines;
 }
 
+// A string field of a JSON object; "" when the line is no object or the field no string.
+std::string string_field(const nlohmann::json& j, const char* key) {
+  if (!j.is_object()) return "";
+  auto it = j.find(key);
+  return it != j.end() && it->is_string() ? it->get<std::string>() : std::string();
+}
+
 nlohmann::json header(const std::string& hash) {
   return {{"bubbledem_journal", 1}, {"study_hash", hash}};
 }
@@ -34,19 +41,23 @@ Journal::Journal(const std::string& path, const std::string& study_hash) : path_
   std::string kept = header(study_hash).dump() + "\n";
   for (size_t i = 0; i < lines.size(); ++i) {
     nlohmann::json j = nlohmann::json::parse(lines[i], nullptr, false);
-    if (j.is_discarded()) {
+    // A record line is {"id": "...", "record": ...}; the header an object (checked below).
+    bool well_formed = i == 0 ? j.is_object()
+                              : !string_field(j, "id").empty() && j.contains("record");
+    if (j.is_discarded() || !well_formed) {
       if (i + 1 == lines.size()) break;  // torn, though its newline made it
       throw InputError(path + ":" + std::to_string(i + 1) +
                        ": damaged journal line; delete the journal to start the study afresh");
     }
     if (i == 0) {
-      if (j.value("study_hash", std::string()) != study_hash)
+      std::string hash = string_field(j, "study_hash");
+      if (hash != study_hash)
         throw InputError(path + ": this journal belongs to a different study (hash " +
-                         j.value("study_hash", std::string("?")) + ", this study " + study_hash +
+                         (hash.empty() ? std::string("?") : hash) + ", this study " + study_hash +
                          "); use another --out directory or delete the journal");
       continue;
     }
-    done_[j.at("id").get<std::string>()] = j.at("record");
+    done_[string_field(j, "id")] = j.at("record");
     kept += lines[i] + "\n";
   }
   io::write_file_atomic(path, kept);  // without any torn tail, so appends start on a new line
