@@ -10,6 +10,25 @@
 namespace bubbledem {
 namespace {
 
+// Well-formed UTF-8 (no overlong forms, surrogates or code points past U+10FFFF): a --set
+// value becomes a string that is printed and written to JSON, which needs UTF-8.
+bool valid_utf8(const std::string& s) {
+  for (size_t i = 0; i < s.size();) {
+    const auto b = static_cast<unsigned char>(s[i]);
+    size_t n = b < 0x80 ? 0 : b >= 0xC2 && b <= 0xDF ? 1 : b >= 0xE0 && b <= 0xEF ? 2
+             : b >= 0xF0 && b <= 0xF4 ? 3 : 4;
+    if (n == 4 || i + n >= s.size()) return false;  // a bad lead byte, or cut short
+    unsigned lo = b == 0xE0 ? 0xA0 : b == 0xF0 ? 0x90 : 0x80;
+    unsigned hi = b == 0xED ? 0x9F : b == 0xF4 ? 0x8F : 0xBF;
+    for (size_t k = 1; k <= n; ++k) {
+      const auto c = static_cast<unsigned char>(s[i + k]);
+      if (c < (k == 1 ? lo : 0x80) || c > (k == 1 ? hi : 0xBF)) return false;
+    }
+    i += n + 1;
+  }
+  return true;
+}
+
 std::unique_ptr<toml::node> node_of(const SettingValue& v) {
   return std::visit([](const auto& x) -> std::unique_ptr<toml::node> {
     return std::make_unique<toml::value<std::decay_t<decltype(x)>>>(x);
@@ -81,6 +100,7 @@ void apply_setting(Params& p, const std::string& assignment) {
     throw InputError("--set '" + assignment + "': expected key=value");
   std::string key = assignment.substr(0, eq), text = assignment.substr(eq + 1);
   while (!key.empty() && key.back() == ' ') key.pop_back();
+  if (!valid_utf8(assignment)) throw InputError({"--set", 0, key}, "not valid UTF-8");
   toml::table t;
   try {
     t = toml::parse("v = " + text);

@@ -42,3 +42,13 @@ TEST_CASE("fuzz findings: journals with lines of the wrong JSON shape are InputE
 TEST_CASE("fuzz findings: run directories the renderer must refuse are InputErrors", "[fuzz]") {
   replay("run", fuzz::feed_run);
 }
+
+TEST_CASE("fuzz findings: a --set value that is not UTF-8 is an InputError, not a JSON exception",
+          "[fuzz]") {
+  replay("config", fuzz::feed_config);
+  // Well-formed UTF-8 is a string like any other: it only fails as a shape name later.
+  bubbledem::Params p;
+  bubbledem::apply_setting(p, "shape.name=caf\xc3\xa9");
+  CHECK(p.shape == "caf\xc3\xa9");
+  CHECK_THROWS_AS(bubbledem::apply_setting(p, "shape.name=\xed\xa0\x80"), bubbledem::InputError);
+}
