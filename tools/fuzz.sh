@@ -36,5 +36,6 @@ corpus="$dir/corpus/$target" artifacts="$dir/artifacts/$target/"
 mkdir -p "$corpus" "$artifacts"
 export ASAN_OPTIONS="detect_leaks=1:strict_string_checks=1:detect_stack_use_after_return=1"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
-"$dir/fuzz_$target" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len="$max_len" \
+export LSAN_OPTIONS="suppressions=$PWD/tools/sanitize.supp:print_suppressions=0"
+"$dir/tools/fuzz/fuzz_$target" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len="$max_len" \
   -artifact_prefix="$artifacts" -print_final_stats=1 "$@" "$corpus" "tools/fuzz/corpus/$target"

@@ -52,3 +52,7 @@ TEST_CASE("fuzz findings: a --set value that is not UTF-8 is an InputError, not 
   CHECK(p.shape == "caf\xc3\xa9");
   CHECK_THROWS_AS(bubbledem::apply_setting(p, "shape.name=\xed\xa0\x80"), bubbledem::InputError);
 }
+
+TEST_CASE("fuzz findings: meshes assimp cannot read are InputErrors", "[fuzz]") {
+  replay("mesh", fuzz::feed_mesh);
+}
