@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <vector>
 
 #include "bubbledem/error.hpp"
@@ -26,12 +27,26 @@ uint64_t position_hash(const Eigen::Vector3d& p) {
   return h ^ (h >> 29);  // the multiply leaves the low bits weak; the table masks them
 }
 
+// assimp 5.2's PLY reader never returns on a PLY header without its end_header line (found by
+// the mesh fuzz target): a file that starts as PLY must end its header within the first MiB.
+void check_ply_header(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::string head(1 << 20, '\0');
+  in.read(head.data(), static_cast<std::streamsize>(head.size()));
+  head.resize(static_cast<size_t>(in.gcount()));
+  const bool ply = head.rfind("ply", 0) == 0 ||
+                   std::filesystem::path(path).extension().string() == ".ply";
+  if (ply && head.find("end_header") == std::string::npos)
+    throw InputError("mesh file '" + path + "': a PLY header without end_header (in its first MiB)");
+}
+
 void check_file(const std::string& path) {
   namespace fs = std::filesystem;
   std::error_code ec;
   if (!fs::exists(path, ec)) throw InputError("mesh file '" + path + "' does not exist");
   if (!fs::is_regular_file(path, ec)) throw InputError("mesh path '" + path + "' is not a file");
   if (fs::file_size(path, ec) == 0) throw InputError("mesh file '" + path + "' is empty");
+  check_ply_header(path);
 }
 
 // True when aiProcess_PreTransformVertices would return the scene unchanged: one mesh, drawn
