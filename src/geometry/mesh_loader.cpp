@@ -105,10 +105,26 @@ bool needs_pretransform(const aiScene& scene) {
   return references != 1;
 }
 
+void check_faces(const aiScene& scene, const std::string& path) {
+  for (unsigned i = 0; i < scene.mNumMeshes; ++i) {
+    const aiMesh& m = *scene.mMeshes[i];
+    for (unsigned f = 0; f < m.mNumFaces; ++f) {
+      const aiFace& face = m.mFaces[f];
+      bool ok = face.mNumIndices > 0 && face.mIndices;
+      for (unsigned k = 0; ok && k < face.mNumIndices; ++k) ok = face.mIndices[k] < m.mNumVertices;
+      if (!ok) throw InputError("mesh file '" + path + "' has a face with no or out-of-range vertices");
+    }
+  }
+}
+
 const aiScene* read_scene(Assimp::Importer& importer, const std::string& path) {
   // No JoinIdenticalVertices: it compares normals too (so never merges an STL's corners) and
   // is slow on big meshes; we merge by position below.
-  const aiScene* scene = importer.ReadFile(path, aiProcess_Triangulate);
+  // Faces checked before any post-processing: assimp's steps abort the process on a face a
+  // reader left empty or out of range (a PLY face list cut short: found by the mesh fuzz target).
+  const aiScene* scene = importer.ReadFile(path, 0);
+  if (scene) check_faces(*scene, path);
+  if (scene) scene = importer.ApplyPostProcessing(aiProcess_Triangulate);
   if (scene && scene->mRootNode && needs_pretransform(*scene))
     scene = importer.ApplyPostProcessing(aiProcess_PreTransformVertices);
   if (!scene)
