@@ -24,6 +24,13 @@ std::vector<std::string> read_lines(const std::string& path) {
   return lines;
 }
 
+// A string field of a JSON object; "" when the line is no object or the field no string.
+std::string string_field(const nlohmann::json& j, const char* key) {
+  if (!j.is_object()) return "";
+  auto it = j.find(key);
+  return it != j.end() && it->is_string() ? it->get<std::string>() : std::string();
+}
+
 double now_s() {
   auto t = std::chrono::system_clock::now().time_since_epoch();
   return std::chrono::duration_cast<std::chrono::milliseconds>(t).count() / 1000.0;
@@ -42,19 +49,24 @@ JournalContents read_journal(const std::string& path) {
   JournalContents c;
   for (size_t i = 0; i < lines.size(); ++i) {
     nlohmann::json j = nlohmann::json::parse(lines[i], nullptr, false);
-    if (j.is_discarded() || !j.is_object()) {
+    // A record line is {"id": "...", "record": ...}; the header an object (checked below).
+    bool well_formed = i == 0 ? j.is_object()
+                              : !string_field(j, "id").empty() && j.contains("record");
+    if (j.is_discarded() || !well_formed) {
       if (i + 1 == lines.size()) break;  // torn, though its newline made it
       throw InputError(path + ":" + std::to_string(i + 1) +
                        ": damaged journal line; delete the journal to start the study afresh");
     }
     if (i == 0) {
-      c.study_hash = j.value("study_hash", std::string("?"));
-      c.shard = j.value("shard", std::string("0/1"));
+      c.study_hash = string_field(j, "study_hash");
+      if (c.study_hash.empty()) c.study_hash = "?";
+      c.shard = string_field(j, "shard");
+      if (c.shard.empty()) c.shard = "0/1";
       continue;
     }
-    if (!j.contains("id") || !j["id"].is_string() || !j.contains("record"))
-      throw InputError(path + ":" + std::to_string(i + 1) + ": a journal line without id or record");
-    c.entries.push_back({j["id"].get<std::string>(), j["record"], j.value("at", 0.0)});
+    const auto at = j.find("at");
+    const double at_s = at != j.end() && at->is_number() ? at->get<double>() : 0.0;
+    c.entries.push_back({string_field(j, "id"), j["record"], at_s});
     c.lines.push_back(lines[i]);
   }
   return c;
