@@ -45,7 +45,7 @@ struct ProgressRelay {
 };
 
 py::dict study(const py::object& path, const py::object& out, int jobs, const py::object& progress) {
-  study::RunSettings rs{path_of(out), jobs > 0 ? jobs : hardware_jobs(), false, {}};
+  study::RunSettings rs{path_of(out), jobs > 0 ? jobs : hardware_jobs(), false, {}, {}};
   auto relay = std::make_shared<ProgressRelay>();
   if (!progress.is_none()) {
     relay->target = progress;

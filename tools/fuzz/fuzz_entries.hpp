@@ -56,7 +56,7 @@ inline void feed_mesh(std::string_view input) {
 // study of hash d6b64dd5e160843c (the seed corpus's), every record read back as run_study does.
 inline void feed_journal(std::string_view input) {
   std::string path = write_file(scratch_dir() + "/journal.jsonl", input);
-  bubbledem::study::Journal journal(path, "d6b64dd5e160843c");
+  bubbledem::study::Journal journal(path, "d6b64dd5e160843c", "0/1");
   for (const auto& [id, record] : journal.done()) {
     if (id.rfind("collision:", 0) == 0) (void)bubbledem::study::collision_record_from_json(record);
     else (void)bubbledem::study::case_record_from_json(record);
