@@ -16,14 +16,18 @@ struct Run {
   std::string output;  // stdout and stderr together
 };
 
-inline Run run_cli(const std::string& args) {
-  const std::string cmd = std::string(BUBBLEDEM_BINARY) + " " + args + " 2>&1";
+// A shell command's exit status and output (stdout and stderr together).
+inline Run run_shell(const std::string& cmd) {
   Run r{0, ""};
   FILE* pipe = popen(cmd.c_str(), "r");
   std::array<char, 4096> buf;
   while (size_t n = fread(buf.data(), 1, buf.size(), pipe)) r.output.append(buf.data(), n);
   r.code = WEXITSTATUS(pclose(pipe));
   return r;
+}
+
+inline Run run_cli(const std::string& args) {
+  return run_shell(std::string(BUBBLEDEM_BINARY) + " " + args + " 2>&1");
 }
 
 inline std::filesystem::path fresh_dir(const std::string& prefix, const std::string& name) {

@@ -7,17 +7,12 @@
 #include <set>
 
 #include "bubbledem/error.hpp"
+#include "bubbledem/study/progress.hpp"
 #include "bubbledem/study/study_merge.hpp"
 #include "study/shard_dir.hpp"
 
 namespace bubbledem::study {
 namespace {
-
-std::string clock_text(double s) {
-  long t = static_cast<long>(s + 0.5);
-  return t >= 3600 ? fmt::format("{}:{:02}:{:02}", t / 3600, t / 60 % 60, t % 60)
-                   : fmt::format("{}:{:02}", t / 60, t % 60);
-}
 
 struct Pace {
   int done = 0, left = 0;

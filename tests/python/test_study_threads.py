@@ -1,5 +1,6 @@
 """study() from Python: the command line's files on all cores, progress reported to a callable
 or a tqdm-like bar, an exception of the callback raised again; the GIL free while computing."""
+import json
 import os
 import threading
 import time
@@ -51,7 +52,11 @@ class StudyFromPython(unittest.TestCase):
         totals = bubbledem.study(self.file, out, jobs=2, progress=lambda d, t: calls.append((d, t)))
         for name in OUTPUTS:
             self.assertEqual(read(os.path.join(out, name)), read(os.path.join(cli_out, name)), name)
-        journal = lambda d: sorted(read(os.path.join(d, "journal.jsonl")).splitlines())
+        def journal(d):  # its lines in id order, without their time stamps ("at")
+            lines = [json.loads(l) for l in read(os.path.join(d, "journal.jsonl")).splitlines()]
+            for l in lines:
+                l.pop("at", None)
+            return sorted(json.dumps(l, sort_keys=True) for l in lines)
         self.assertEqual(journal(out), journal(cli_out))
         self.assertEqual(calls, [(0, 3), (1, 3), (2, 3), (3, 3)])
         self.assertEqual((totals["cases"], totals["resumed"], totals["jobs"]), (3, 0, 2))

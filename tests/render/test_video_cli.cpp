@@ -61,15 +61,9 @@ TEST_CASE("render --video writes an H.264 MP4 of every frame that ffprobe decode
 
 // `bubbledem render ... --video` of the captured run with PATH=bin_dir only; code and output.
 Cli render_with_path(const fs::path& bin_dir, const fs::path& out) {
-  const std::string cmd = "PATH=" + bin_dir.string() + " " + BUBBLEDEM_BINARY + " render " +
-                          captured_run().string() + " --out " + out.string() + " --video" +
-                          kClip + " 2>&1";
-  Cli r{0, ""};
-  FILE* pipe = popen(cmd.c_str(), "r");
-  std::array<char, 4096> buf;
-  while (size_t n = fread(buf.data(), 1, buf.size(), pipe)) r.output.append(buf.data(), n);
-  r.code = WEXITSTATUS(pclose(pipe));
-  return r;
+  return cli_test::run_shell("PATH=" + bin_dir.string() + " " + BUBBLEDEM_BINARY + " render " +
+                             captured_run().string() + " --out " + out.string() + " --video" +
+                             kClip + " 2>&1");
 }
 
 // Nothing but bin/ in the parent: no output directory, no staging directory left.

@@ -26,6 +26,9 @@ class Progress {
   std::mutex mutex_;
 };
 
+// A duration as m:ss, or h:mm:ss from an hour on (rounded to the second).
+std::string clock_text(double seconds);
+
 // True if stderr is a terminal (isatty).
 bool stderr_is_terminal();
 
