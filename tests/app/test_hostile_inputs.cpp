@@ -70,6 +70,10 @@ TEST_CASE("a huge largest step still resolves the fall and the film", "[cli][hos
     CHECK(s["captured"] == true);
     const double v = s["terminal_velocity_mm_s"], v_ref = ref["terminal_velocity_mm_s"];
     CHECK(std::abs(v / v_ref - 1) < 0.01);
+    // Stokes' law, 2 (rho_p - rho_l) g R^2 / (9 mu), for the default sphere: 12.522 mm/s (the
+    // issue saw 18.3 with max_dt 1e-2).
+    const double stokes_mm_s = 2 * (3300 - 1000) * 9.8 * 50e-6 * 50e-6 / (9 * 1e-3) * 1e3;
+    CHECK(std::abs(v / stokes_mm_s - 1) < 2e-3);
     const double t_D = s["t_D_s"], t_D_ref = ref["t_D_s"];
     CHECK(std::abs(t_D / t_D_ref - 1) < 0.02);
   }
