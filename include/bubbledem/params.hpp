@@ -137,6 +137,7 @@ struct Derived {
   double kappa_1_m = 0;    // inverse Debye length
   double psi_p_V = 0, psi_b_V = 0, A_J = 0, K_J = 0;
   double eta_N_s_m = 0;    // contact dashpot
+  double runaway_speed_m_s = 0;  // a faster particle ends its run as numerical
 };
 
 // Fills in the chemistry from Table 2 where the contact angle is one of its rows; throws

@@ -1,5 +1,6 @@
 #include "bubbledem/params.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <numbers>
@@ -67,6 +68,10 @@ Derived derive(const Params& p, double R) {
   double ln_e = std::log(p.restitution);
   d.eta_N_s_m = -2 * ln_e * std::sqrt(d.mass_kg * p.contact_stiffness_N_m) /
                 std::sqrt(std::numbers::pi * std::numbers::pi + ln_e * ln_e);
+  // A runaway (step_control.hpp): 1000 x the Stokes settling speed, at least 1 mm/s's.
+  const double stokes = 2.0 / 9 * std::abs(p.particle_density_kg_m3 - p.liquid_density_kg_m3) *
+                        p.gravity_m_s2 * R * R / p.viscosity_Pa_s;
+  d.runaway_speed_m_s = 1000 * std::max(stokes, 1e-3);
   return d;
 }
 

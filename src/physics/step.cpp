@@ -216,7 +216,7 @@ void step(const Model& m, State& s) {
     u_new = stage_velocity(m, s, a, M, u);
   }
   count_collapse(m.params, wanted, s);
-  check_speed(m.params, m.derived, u_new.head<3>().norm());
+  check_speed(m.derived, u_new.head<3>().norm());
   check_step_honoured(m.params, m.derived, s.film.attached, s.gap.h_m, a.J.dot(u_new),
                       u_new.head<3>().norm(), s.dt_s);
   stage_pose(s, u_new);

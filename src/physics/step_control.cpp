@@ -48,14 +48,11 @@ void check_step_honoured(const Params& p, const Derived& d, bool attached, doubl
         dt_s, speed_new_m_s * dt_s, d.R, setting, setting_s));
 }
 
-void check_speed(const Params& p, const Derived& d, double speed_m_s) {
-  const double stokes = 2.0 / 9 * std::abs(p.particle_density_kg_m3 - p.liquid_density_kg_m3) *
-                        p.gravity_m_s2 * d.R * d.R / p.viscosity_Pa_s;
-  const double bound = 1000 * std::max(stokes, 1e-3);
-  if (speed_m_s > bound)
+void check_speed(const Derived& d, double speed_m_s) {
+  if (speed_m_s > d.runaway_speed_m_s)
     throw SimulationError(fmt::format(
         "runaway: the particle's speed {:g} m/s exceeds 1000 x its Stokes settling speed "
-        "({:g} m/s)", speed_m_s, bound));
+        "({:g} m/s)", speed_m_s, d.runaway_speed_m_s));
 }
 
 }  // namespace bubbledem

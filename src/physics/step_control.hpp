@@ -40,8 +40,8 @@ void check_step_honoured(const Params& p, const Derived& d, bool attached, doubl
 // simulated time at the default 1e-9 s) end the run as numerical.
 constexpr long kCollapseAfterSteps = 1000000;
 
-// A runaway: a speed above 1000 x the particle's Stokes settling speed (at least 1 mm/s).
-// Throws SimulationError.
-void check_speed(const Params& p, const Derived& d, double speed_m_s);
+// A runaway: a speed above d.runaway_speed_m_s (1000 x the particle's Stokes settling speed,
+// at least 1 m/s). Throws SimulationError.
+void check_speed(const Derived& d, double speed_m_s);
 
 }  // namespace bubbledem
