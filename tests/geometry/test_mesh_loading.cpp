@@ -226,8 +226,9 @@ TEST_CASE("make_sphere is analytic", "[geometry][shape]") {
   CHECK_THROWS_AS(bubbledem::make_sphere(-1), bubbledem::InputError);
 }
 
-// Hidden (run with `bubbledem_tests "[.slow]"`): a ~1M-triangle sphere loads in seconds.
-TEST_CASE("a million-triangle mesh loads in seconds", "[.slow][geometry][load]") {
+// A ~1M-triangle tessellated sphere: every one of its 499,002 vertices is on its hull. Its load
+// time is printed, not bounded (speed figures belong in a benchmark: docs/shapes.md).
+TEST_CASE("a million-triangle convex mesh loads with every vertex on its hull", "[geometry][load][large]") {
   solids::TempDir dir("big");
   const int nu = 1000, nv = 500;  // 2 * nu * (nv - 1) = 998000 triangles
   std::string text;
@@ -262,6 +263,5 @@ TEST_CASE("a million-triangle mesh loads in seconds", "[.slow][geometry][load]")
   CHECK(d.closed);
   CHECK(d.convex);
   CHECK_THAT(d.sphericity, WithinAbs(1.0, 1e-4));
-  CHECK(secs < 20);
   CHECK(s.vertices_m.size() == size_t(d.vertices));
 }
