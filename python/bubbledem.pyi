@@ -12,7 +12,7 @@ import numpy.typing as npt
 __version__: str
 
 PathLike = Union[str, os.PathLike]
-SettingValue = Union[bool, int, float, str, Sequence[float]]
+SettingValue = Union[bool, int, float, str, Sequence[Any]]  # lists of numbers, strings or lists
 
 class _Updatable(Protocol):
     """A progress bar such as tqdm: its total is set and update(n) advances it."""
@@ -62,3 +62,21 @@ def config(experiment: Optional[PathLike] = None, *, shape: Optional[PathLike] =
 def study(path: PathLike, out: PathLike, *, jobs: int = 0,
           progress: Union[None, Callable[[int, int], Any], _Updatable] = None) -> dict[str, int]:
     """Run a study file into out (resumable); {"cases", "resumed", "trajectories", "steps", "jobs"}."""
+
+class Swarm:
+    """Many particles at once (`bubbledem swarm`)."""
+    @property
+    def summary(self) -> dict[str, Any]:
+        """swarm.json as a dict (a new dict each time)."""
+    @property
+    def series(self) -> dict[str, npt.NDArray[Any]]:
+        """series.csv as numpy arrays: t_s, captured_fraction, coverage_fraction float64; the counts int64."""
+    @property
+    def particles(self) -> list[Run]:
+        """Every particle's trajectory as a Run, in the swarm's order."""
+    def save(self, dir: PathLike, *, vtk: bool = False, vtk_interval_ms: float = 1.0) -> None:
+        """swarm.json, series.csv, trajectories.csv, experiment.toml (and vtk/), as `swarm --out dir`."""
+
+def swarm(experiment: PathLike, *, settings: Optional[Mapping[str, SettingValue]] = None,
+          progress: Optional[Callable[[float, int, int], Any]] = None) -> Swarm:
+    """Run a swarm experiment (a [swarm] table); "swarm.KEY" settings go to that table."""

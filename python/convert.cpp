@@ -28,10 +28,19 @@ std::shared_ptr<const toml::node> scalar_node(Scalar kind, const py::handle& v) 
   }
 }
 
-// A list of scalars as a TOML array (release.orientation_quat); empty if another item.
-std::shared_ptr<const toml::node> array_node(const py::handle& v) {
+bool is_sequence(const py::handle& v) { return py::isinstance<py::list>(v) || py::isinstance<py::tuple>(v); }
+
+// A list of scalars, or of such lists, as a TOML array (release.orientation_quat,
+// swarm.positions_um); null if another item.
+std::shared_ptr<toml::array> array_node(const py::handle& v) {
   auto a = std::make_shared<toml::array>();
   for (const auto& x : v) {
+    if (is_sequence(x)) {
+      auto inner = array_node(x);
+      if (!inner) return nullptr;
+      a->push_back(std::move(*inner));
+      continue;
+    }
     switch (scalar_kind(x)) {
       case Scalar::boolean: a->push_back(x.cast<bool>()); break;
       case Scalar::integer: a->push_back(x.cast<std::int64_t>()); break;
@@ -46,11 +55,11 @@ std::shared_ptr<const toml::node> array_node(const py::handle& v) {
 // A setting's value as a TOML node, the form an experiment file gives the library.
 std::shared_ptr<const toml::node> setting_node(const std::string& key, const py::handle& v) {
   std::shared_ptr<const toml::node> n = scalar_node(scalar_kind(v), v);
-  if (!n && (py::isinstance<py::list>(v) || py::isinstance<py::tuple>(v))) n = array_node(v);
+  if (!n && is_sequence(v)) n = array_node(v);
   if (n) return n;
   throw py::type_error("settings['" + key + "']: a " +
                        std::string(py::str(v.get_type().attr("__name__"))) +
-                       " is not a setting value (bool, int, float, str or a list of numbers)");
+                       " is not a setting value (bool, int, float, str or a list of them)");
 }
 
 }  // namespace

@@ -21,7 +21,7 @@ std::string path_of(const py::object& o);
 
 // The keywords every run takes, in the command line's order of application: the experiment
 // file, the shortcuts, then `settings` (a mapping of config keys to bool, int, float, str or
-// a list of numbers; TypeError for another type).
+// a list of them, nested for swarm.positions_um; TypeError for another type).
 RunInputs run_inputs(const py::object& experiment, const py::object& shape,
                      std::optional<double> theta_deg, std::optional<double> x0_um,
                      std::optional<std::int64_t> posture, const py::object& settings);

@@ -18,7 +18,7 @@ x0_um (release.x0_um), posture (release.posture, 0..11), then settings, a dict o
 to values in the keys' units, e.g. {"film.model": "surface", "particle.diameter_um": 80}
 (`bubbledem.config_defaults()` lists them). Raises ValueError for a bad key or value (the
 message is the command line's for the same --set) and TypeError for a value of another type
-than bool, int, float, str or a list of numbers. Returns a Run.)";
+than bool, int, float, str or a list of them. Returns a Run.)";
 
 inline constexpr const char* run = R"(One trajectory: .summary, .trajectory, .to_pandas(), .save(dir).)";
 inline constexpr const char* run_summary = R"(summary.json as a dict: outcome, collision angle, induction time, event times and speeds, steps, wall time and the resolved parameters (a new dict each time).)";
@@ -48,5 +48,21 @@ any jobs (0: all hardware threads); rerun with the same out to resume. progress:
 progress(done, total) or an object with update(n) such as a tqdm bar (its total is set); called
 after each case, one call at a time, instead of the log lines. An exception raised by it stops
 the study after the running cases (they are journaled) and is raised again.)";
+
+inline constexpr const char* swarm = R"(Run many particles against the bubble at once (`bubbledem swarm EXPERIMENT`): returns a Swarm.
+
+experiment: a TOML file with a [swarm] table (count, seed, positions_um or a seeded cloud,
+shapes, diameters_um, the pair keys; docs/swarm.md). settings: a dict of config keys applied
+after the file, as --set: "swarm.KEY" to the [swarm] table (e.g. {"swarm.count": 20,
+"run.max_time_s": 0.05}), the others to every particle. progress: a callable
+progress(t_s, captured, active), called about every 1 % of run.max_time_s of simulated time
+instead of the log lines; an exception raised by it stops the swarm and is raised again.
+A particle that fails numerically ends "numerical" in its summary and the others go on (the
+command line exits 3 after writing; here check summary["particles"][i]["end_reason"]).)";
+inline constexpr const char* swarm_class = R"(A swarm's run: .summary, .series, .particles, .save(dir).)";
+inline constexpr const char* swarm_summary = R"(swarm.json as a dict: every particle's summary (with id, detachments, residual_force_N), the captured count and fraction, the coverage, detachments, the series, the cost, the resolved parameters and the [swarm] settings (a new dict each time).)";
+inline constexpr const char* swarm_series = R"(series.csv as a dict of numpy arrays: t_s, captured_fraction, coverage_fraction (float64); captured, detachments, active, pairs_in_range, contacts (int64). The same dict each time.)";
+inline constexpr const char* swarm_particles = R"(Every particle's trajectory as a list of Run, in the swarm's order (Run.summary is its summary without the swarm's id, detachments and residual force; Run.save writes simulate's files for it). The same list each time.)";
+inline constexpr const char* swarm_save = R"(Write swarm.json, series.csv, trajectories.csv and experiment.toml to dir, as `bubbledem swarm --out dir` does; vtk=True also writes dir/vtk/swarm.pvd, snapshots at least vtk_interval_ms of simulated time apart (as --vtk, --vtk-interval-ms).)";
 
 }  // namespace bubbledem::python::docs

@@ -18,4 +18,5 @@ PYBIND11_MODULE(bubbledem, m) {
   bp::bind_config(m);
   bp::bind_critical(m);
   bp::bind_study(m);
+  bp::bind_swarm(m);
 }

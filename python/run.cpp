@@ -1,5 +1,4 @@
 // bubbledem.simulate() and bubbledem.Run: one trajectory, its summary, columns and files.
-#include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
 #include <cstdio>
@@ -9,6 +8,7 @@
 #include "bubbledem/io/run_writer.hpp"
 #include "bubbledem/run/trajectory.hpp"
 #include "python/bindings.hpp"
+#include "python/columns.hpp"
 #include "python/convert.hpp"
 #include "python/docs.hpp"
 
@@ -22,30 +22,9 @@ struct Run {
   py::object trajectory;  // made on first use
 };
 
-py::object column_array(const io::TrajectoryColumn& c) {
-  using Kind = io::TrajectoryColumn::Kind;
-  switch (c.kind) {
-    case Kind::real: return py::array_t<double>(c.values.size(), c.values.data());
-    case Kind::integer: {
-      py::array_t<std::int64_t> a(c.values.size());
-      for (size_t i = 0; i < c.values.size(); ++i) a.mutable_at(i) = static_cast<std::int64_t>(c.values[i]);
-      return a;
-    }
-    case Kind::boolean: {
-      py::array_t<bool> a(c.values.size());
-      for (size_t i = 0; i < c.values.size(); ++i) a.mutable_at(i) = c.values[i] != 0;
-      return a;
-    }
-    case Kind::text: return py::module_::import("numpy").attr("array")(c.labels, "dtype"_a = "str");
-  }
-  return py::none();
-}
-
 const py::object& trajectory_of(Run& r) {
   if (!r.trajectory) {
-    py::dict d;
-    for (const auto& c : io::trajectory_columns(*r.result)) d[py::str(c.name)] = column_array(c);
-    r.trajectory = std::move(d);
+    r.trajectory = columns_dict(io::trajectory_columns(*r.result));
   }
   return r.trajectory;
 }
@@ -71,6 +50,10 @@ Run simulate(const py::object& experiment, const py::object& shape, std::optiona
 }
 
 }  // namespace
+
+py::object wrap_run(std::shared_ptr<const TrajectoryResult> result) {
+  return py::cast(Run{std::move(result), {}});
+}
 
 void bind_run(py::module_& m) {
   py::class_<Run>(m, "Run", docs::run)

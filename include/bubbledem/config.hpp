@@ -68,14 +68,17 @@ void validate(const Params& p);
 // order: the experiment file, the shortcuts (shape, theta_deg, x0_um, posture), the
 // "key=value" assignments (--set), then the typed settings. A shortcut or typed setting that
 // is refused names itself as the command line's option would ("--theta-deg", "--set key").
+// Typed values (Python's settings): config keys with a TOML scalar or array each, as a file
+// would hold it.
+using TypedSettings = std::vector<std::pair<std::string, std::shared_ptr<const toml::node>>>;
+
 struct RunInputs {
   std::string experiment;  // "": none
   std::string shape;       // "": keep shape.name
   std::optional<double> theta_deg, x0_um;
   std::optional<std::int64_t> posture;
-  std::vector<std::string> assignments;                           // "key=value", TOML syntax
-  // Typed values (Python's settings): a TOML scalar or array, as a file would hold it.
-  std::vector<std::pair<std::string, std::shared_ptr<const toml::node>>> settings;
+  std::vector<std::string> assignments;  // "key=value", TOML syntax
+  TypedSettings settings;                // applied after the assignments
 };
 // Resolves, validates and fills the chemistry (resolve_chemistry). theta_deg at a row of
 // Table 2 (35.6, 55.4, 85.7) takes that row's chemistry, dropping an earlier one. Throws

@@ -63,6 +63,7 @@ struct SwarmSettings {
 
 #include <toml++/toml.h>
 
+#include "bubbledem/config.hpp"
 #include "bubbledem/error.hpp"
 #include "bubbledem/params.hpp"
 
@@ -78,12 +79,14 @@ void validate_swarm(const SwarmSettings& s, const std::string& where);
 // An experiment file with a [swarm] table: the base Params from every other key (over the
 // defaults, as an experiment file), the swarm's from [swarm]; then the "key=value"
 // assignments (--set): swarm.KEY to the swarm, others to the base. Validated; the chemistry
-// resolved. Throws InputError.
+// resolved; `settings` (Python's typed values) are applied after the assignments in the same
+// way. Throws InputError.
 struct SwarmExperiment {
   Params base;
   SwarmSettings swarm;
 };
 SwarmExperiment load_swarm_experiment(const std::string& path,
-                                      const std::vector<std::string>& assignments);
+                                      const std::vector<std::string>& assignments,
+                                      const TypedSettings& settings = {});
 
 }  // namespace bubbledem

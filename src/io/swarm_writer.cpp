@@ -150,6 +150,10 @@ std::string swarm_settings_toml(const SwarmSettings& s) {
   return out;
 }
 
+std::vector<TrajectoryColumn> swarm_series_columns(const SwarmResult& r) {
+  return series_columns(r.series);
+}
+
 nlohmann::json swarm_summary(const SwarmResult& r) {
   nlohmann::json j;
   nlohmann::json particles = nlohmann::json::array();

@@ -150,6 +150,12 @@ void apply_assignment(SwarmExperiment& x, const std::string& assignment) {
   set_swarm_key(x.swarm, key, *t.get("v"), {"--set", 0, "swarm." + key});
 }
 
+void apply_typed_setting(SwarmExperiment& x, const std::string& key, const toml::node& value) {
+  const std::string prefix = "swarm.";
+  if (key.rfind(prefix, 0) != 0) return set_key(x.base, key, value, {"--set", 0, key});
+  set_swarm_key(x.swarm, key.substr(prefix.size()), value, {"--set", 0, key});
+}
+
 }  // namespace
 
 void set_swarm_key(SwarmSettings& s, const std::string& key, const toml::node& value,
@@ -175,7 +181,8 @@ void validate_swarm(const SwarmSettings& s, const std::string& where) {
 }
 
 SwarmExperiment load_swarm_experiment(const std::string& path,
-                                      const std::vector<std::string>& assignments) {
+                                      const std::vector<std::string>& assignments,
+                                      const TypedSettings& settings) {
   SwarmExperiment x;
   const toml::table t = parse_toml_file(path, "experiment file");
   apply_experiment_table(x.base, t, path, "swarm");
@@ -185,6 +192,7 @@ SwarmExperiment load_swarm_experiment(const std::string& path,
     set_swarm_key(x.swarm, std::string(k.str()), v,
                   {path, static_cast<int>(v.source().begin.line), "swarm." + std::string(k.str())});
   for (const auto& a : assignments) apply_assignment(x, a);
+  for (const auto& [key, value] : settings) apply_typed_setting(x, key, *value);
   validate_swarm(x.swarm, path);
   validate(x.base);
   resolve_chemistry(x.base);

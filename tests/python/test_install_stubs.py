@@ -12,15 +12,15 @@ from cli import SOURCE_DIR, scratch
 
 
 def stub_functions(tree):
-    """{name: [parameter, ...]} of the stub's functions, and Run's methods as Run.name."""
+    """{name: [parameter, ...]} of the stub's functions, and Run's and Swarm's methods as Run.name."""
     out = {}
     for node in tree.body:
         if isinstance(node, ast.FunctionDef):
             out[node.name] = [a.arg for a in node.args.args + node.args.kwonlyargs]
-        if isinstance(node, ast.ClassDef) and node.name == "Run":
+        if isinstance(node, ast.ClassDef) and node.name in ("Run", "Swarm"):
             for f in node.body:
                 if isinstance(f, ast.FunctionDef):
-                    out["Run." + f.name] = [a.arg for a in f.args.args + f.args.kwonlyargs]
+                    out[node.name + "." + f.name] = [a.arg for a in f.args.args + f.args.kwonlyargs]
     return out
 
 
@@ -35,7 +35,7 @@ class Stubs(unittest.TestCase):
     def test_the_stubs_declare_the_modules_functions(self):
         with open(os.path.join(SOURCE_DIR, "python", "bubbledem.pyi")) as f:
             stubs = stub_functions(ast.parse(f.read()))
-        public = {n for n in dir(bubbledem) if not n.startswith("_") and n != "Run"}
+        public = {n for n in dir(bubbledem) if not n.startswith("_") and n not in ("Run", "Swarm")}
         self.assertEqual({n for n in stubs if "." not in n}, public)
         for name in public:
             self.assertEqual(stubs[name], module_parameters(getattr(bubbledem, name)), name)
@@ -44,6 +44,9 @@ class Stubs(unittest.TestCase):
             self.assertEqual(stubs["Run." + method], module_parameters(getattr(bubbledem.Run, method)))
         for prop in ("summary", "trajectory"):
             self.assertTrue(getattr(bubbledem.Run, prop).__doc__)
+        self.assertEqual(stubs["Swarm.save"], module_parameters(bubbledem.Swarm.save))
+        for prop in ("summary", "series", "particles"):
+            self.assertTrue(getattr(bubbledem.Swarm, prop).__doc__)
 
 
 class Install(unittest.TestCase):

@@ -7,7 +7,9 @@
 #include <cstddef>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
+#include "bubbledem/io/run_writer.hpp"
 #include "bubbledem/physics/swarm_result.hpp"
 
 namespace bubbledem::io {
@@ -26,6 +28,9 @@ nlohmann::json swarm_summary(const SwarmResult& r);  // swarm.json
 // particle 0, then 1, ... Throws std::logic_error if the particles' column sets differ.
 std::string swarm_trajectories_csv(const SwarmResult& r);
 std::string swarm_series_csv(const SwarmResult& r);  // series.csv
+// series.csv's columns in its order: t_s, captured, captured_fraction, coverage_fraction,
+// detachments, active, pairs_in_range, contacts (the counts of kind integer).
+std::vector<TrajectoryColumn> swarm_series_columns(const SwarmResult& r);
 
 // Writes DIR/swarm.json, DIR/trajectories.csv, DIR/series.csv and DIR/experiment.toml, each
 // through write_file_atomic (everything is formatted before the first file is written).
