@@ -19,6 +19,14 @@ struct PairSettings {
   double poisson_ratio = 0.25;      // hertz: nu of both particles
   double restitution = 0.5;         // normal coefficient of restitution e (0 < e <= 1)
   double friction_coefficient = 0.3;  // Coulomb mu (0: frictionless)
+  // The tangential spring of Cundall & Strack (1979), its stretch kept per contact: static
+  // friction holds a tangential load below mu f_n without creep. Off: friction is a viscous
+  // force capped at mu f_n (no static friction; none at all for an elastic contact, e = 1).
+  bool tangential_spring = true;
+  // linear: k_t / k_n. 2/7 gives a sphere pair's tangential oscillation (the contact point's
+  // effective mass 2 m*/7, rotation included) the normal one's period. Hertz uses Mindlin's
+  // no-slip k_t = 8 G* sqrt(R* delta) instead.
+  double tangential_stiffness_ratio = 2.0 / 7.0;
   // A contact's step is at most its period pi sqrt(m*/k) over this (docs/swarm.md: the
   // restitution's error falls as 1/steps_per_contact).
   double steps_per_contact = 20;

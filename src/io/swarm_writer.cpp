@@ -26,6 +26,8 @@ nlohmann::json pair_json(const PairSettings& p) {
           {"poisson_ratio", p.poisson_ratio},
           {"restitution", p.restitution},
           {"friction_coefficient", p.friction_coefficient},
+          {"tangential_spring", p.tangential_spring},
+          {"tangential_stiffness_ratio", p.tangential_stiffness_ratio},
           {"steps_per_contact", p.steps_per_contact},
           {"lubrication", p.lubrication},
           {"lubrication_range_diameters", p.lubrication_range_diameters},
@@ -144,7 +146,8 @@ std::string swarm_settings_toml(const SwarmSettings& s) {
         "diameters_um", "densities_kg_m3", "diameter_range_um", "sample_interval_s"})
     line(key, j[key]);
   for (const char* key : {"contact_model", "stiffness_N_m", "youngs_modulus_Pa", "poisson_ratio",
-                          "restitution", "friction_coefficient", "steps_per_contact", "lubrication",
+                          "restitution", "friction_coefficient", "tangential_spring",
+                          "tangential_stiffness_ratio", "steps_per_contact", "lubrication",
                           "lubrication_range_diameters", "lubrication_min_gap_nm"})
     line(key, j["pair"][key]);
   return out;

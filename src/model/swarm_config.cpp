@@ -114,6 +114,11 @@ std::map<std::string, Setter> pair_setters() {
          s.pair.restitution = number(v, at, 1e-6, 1, "[1e-6, 1]");
        }},
       {"friction_coefficient", [](auto& s, auto& v, auto& at) { s.pair.friction_coefficient = number(v, at, 0, 10, "[0, 10]"); }},
+      {"tangential_spring", [](auto& s, auto& v, auto& at) {
+         if (!v.is_boolean()) bad(at, "expected true or false");
+         s.pair.tangential_spring = *v.template value<bool>();
+       }},
+      {"tangential_stiffness_ratio", [](auto& s, auto& v, auto& at) { s.pair.tangential_stiffness_ratio = number(v, at, 1e-3, 10, "[1e-3, 10]"); }},
       {"steps_per_contact", [](auto& s, auto& v, auto& at) { s.pair.steps_per_contact = number(v, at, 4, 1e6, "[4, 1e6]"); }},
       {"lubrication", [](auto& s, auto& v, auto& at) {
          if (!v.is_boolean()) bad(at, "expected true or false");

@@ -1,5 +1,6 @@
 // Particle-particle laws of a swarm (pair_contact.hpp, docs/swarm.md): a linear or Hertz
-// spring-dashpot, Coulomb friction and pairwise squeeze-film lubrication.
+// spring-dashpot, Coulomb friction with Cundall & Strack's tangential spring (or without, a
+// regularized viscous law) and pairwise squeeze-film lubrication.
 #include "bubbledem/physics/pair_contact.hpp"
 
 #include <algorithm>
@@ -96,6 +97,39 @@ Eigen::Vector3d pair_friction_on_a_N(const PairSettings& s, double normal_force_
   return -magnitude / speed * v_t_a_rel_b_m_s;
 }
 
+double pair_tangential_stiffness_N_m(const PairSettings& s, const PairBodies& b, double h_m) {
+  if (!s.tangential_spring || h_m >= 0) return 0;
+  if (s.contact == PairContactModel::linear) return s.tangential_stiffness_ratio * s.stiffness_N_m;
+  const double nu = s.poisson_ratio;
+  const double g_star = s.youngs_modulus_Pa / (2 * (1 + nu)) / (2 * (2 - nu));
+  const double delta = std::max(-h_m, kHertzFloorReducedRadii * b.reduced_radius_m());
+  return 8 * g_star * std::sqrt(b.reduced_radius_m() * delta);
+}
+
+TangentialOutcome pair_tangential_force(const PairSettings& s, double normal_force_N,
+                                        double stiffness_N_m, double damping_N_s_m,
+                                        const Eigen::Vector3d& stretch_m,
+                                        const Eigen::Vector3d& v_t_a_rel_b_m_s) {
+  TangentialOutcome out;
+  const double cap = s.friction_coefficient * std::max(normal_force_N, 0.0);
+  if (cap <= 0) return out;  // frictionless, or not pressed: the spring lets go
+  const Eigen::Vector3d f = -stiffness_N_m * stretch_m - damping_N_s_m * v_t_a_rel_b_m_s;
+  const double magnitude = f.norm();
+  out.force_on_a_N = f;
+  out.stretch_m = stretch_m;
+  if (magnitude <= cap) return out;
+  out.sliding = true;
+  out.force_on_a_N = f * (cap / magnitude);
+  out.stretch_m = -(out.force_on_a_N + damping_N_s_m * v_t_a_rel_b_m_s) / stiffness_N_m;
+  return out;
+}
+
+Eigen::Vector3d rotated_stretch_m(const Eigen::Vector3d& stretch_m, const Eigen::Vector3d& n) {
+  const Eigen::Vector3d in_plane = stretch_m - stretch_m.dot(n) * n;
+  const double length = in_plane.norm();
+  return length > 0 ? Eigen::Vector3d(in_plane * (stretch_m.norm() / length)) : in_plane;
+}
+
 double pair_step_limit_s(const PairSettings& s, const PairBodies& b, double h_m, double v_n_m_s,
                          double gap_fraction) {
   double m = b.reduced_mass_kg();
@@ -107,7 +141,10 @@ double pair_step_limit_s(const PairSettings& s, const PairBodies& b, double h_m,
       double delta = std::max(-h_m, kHertzFloorReducedRadii * b.reduced_radius_m());
       k = 1.5 * hertz_k_n(s, b) * std::sqrt(delta);
     }
-    return kPi * std::sqrt(m / k) / s.steps_per_contact;
+    double limit = kPi * std::sqrt(m / k) / s.steps_per_contact;
+    if (double k_t = pair_tangential_stiffness_N_m(s, b, h_m); k_t > 0)
+      limit = std::min(limit, kPi * std::sqrt(2 * m / (7 * k_t)) / s.steps_per_contact);
+    return limit;
   }
   // Approaching within the lubrication range (measured whether or not the film is on, so that
   // an approach is resolved before contact): close at most gap_fraction of the gap above the

@@ -44,6 +44,7 @@ class Swarm {
 
  private:
   double pair_terms();
+  void advance_springs(double dt_s);
   double step_size(double pair_limit_s) const;
   void solve_all(double dt_s);
   double redo_step_s(double dt_s);
@@ -57,6 +58,7 @@ class Swarm {
   std::vector<Particle> ps_;
   std::unique_ptr<PairFinder> finder_;
   PairQueries queries_;
+  std::vector<std::pair<int, int>> pairs_;  // this step's candidates
   SwarmResult r_;
   double t_s_ = 0, next_row_s_ = 0;
   int pairs_in_range_ = 0, contacts_ = 0, detachments_ = 0;
@@ -110,11 +112,11 @@ bool Swarm::done() const {
 double Swarm::pair_terms() {
   std::vector<Eigen::Vector3d> x;
   for (const Particle& p : ps_) x.push_back(p.run->state().particle().x);
-  const auto pairs = finder_->candidates(x);
-  queries_.keep_only(pairs);
+  pairs_ = finder_->candidates(x);
+  queries_.keep_only(pairs_);
   double limit = kInfinity;
   pairs_in_range_ = contacts_ = 0;
-  for (auto [i, j] : pairs) {
+  for (auto [i, j] : pairs_) {
     Particle &a = ps_[i], &b = ps_[j];
     if (!a.active || !b.active) continue;
     PairOutcome o = add_pair_terms(s_.pair, queries_[{i, j}],
@@ -127,6 +129,13 @@ double Swarm::pair_terms() {
     limit = std::min(limit, o.step_limit_s);
   }
   return limit;
+}
+
+// The tangential springs of the pairs in contact, by the step's new velocities.
+void Swarm::advance_springs(double dt_s) {
+  for (auto [i, j] : pairs_)
+    if (ps_[i].active && ps_[j].active)
+      advance_pair_spring(queries_[{i, j}], ps_[i].work.u_new, ps_[j].work.u_new, dt_s);
 }
 
 // The smallest step any particle wants (each floored as its own step would be) and, adaptive,
@@ -185,6 +194,7 @@ void Swarm::step() {
     dt = smaller;
     solve_all(dt);
   }
+  advance_springs(dt);
   end_all();
   ++r_.steps;
   for (const Particle& p : ps_)

@@ -96,27 +96,55 @@ std::vector<std::pair<int, int>> PairFinder::candidates(const std::vector<Eigen:
   return out;
 }
 
-PairOutcome add_pair_terms(const PairSettings& s, PairGapQuery& query, PairSide a, PairSide b) {
+namespace {
+
+// The contact point's velocity of a relative to b's.
+Eigen::Vector3d relative_point_velocity(const Vec6& u_a, const Eigen::Vector3d& r_a, const Vec6& u_b,
+                                        const Eigen::Vector3d& r_b) {
+  return (u_a.head<3>() + u_a.tail<3>().cross(r_a)) - (u_b.head<3>() + u_b.tail<3>().cross(r_b));
+}
+
+// The tangential force on a: the spring's law (its stretch carried to the present tangent
+// plane and cut when sliding) or, without a spring, the regularized viscous law.
+Eigen::Vector3d friction_on_a(const PairSettings& s, PairState& st, const PairNormalLaw& law,
+                              const PairBodies& bodies, double h_m, double normal_force_N,
+                              const Eigen::Vector3d& v_t) {
+  const double k_t = pair_tangential_stiffness_N_m(s, bodies, h_m);
+  st.spring_on = k_t > 0 && s.friction_coefficient * normal_force_N > 0;
+  if (k_t <= 0) return pair_friction_on_a_N(s, normal_force_N, law.damping_N_s_m, v_t);
+  const TangentialOutcome t = pair_tangential_force(
+      s, normal_force_N, k_t, law.damping_N_s_m, rotated_stretch_m(st.stretch_m, st.n), v_t);
+  st.stretch_m = t.stretch_m;
+  return t.force_on_a_N;
+}
+
+}  // namespace
+
+PairOutcome add_pair_terms(const PairSettings& s, PairState& state, PairSide a, PairSide b) {
   PairOutcome out;
-  const PairGeometry g = query(*a.model, a.state->pose, *b.model, b.state->pose);
+  const PairGeometry g = state.query(*a.model, a.state->pose, *b.model, b.state->pose);
   const PairBodies bodies{a.model->derived.mass_kg, b.model->derived.mass_kg, a.model->derived.R,
                           b.model->derived.R, a.model->params.viscosity_Pa_s};
+  state.spring_on = false;
+  if (g.h_m >= 0) state.stretch_m.setZero();  // apart: the spring lets go
   if (g.h_m > 0 && g.h_m >= interaction_range_m(s, bodies)) return out;
   out.in_range = true;
   const PairNormalLaw law = pair_normal_law(s, bodies, g.h_m);
   const Eigen::Vector3d c = g.contact();
-  const Eigen::Vector3d r_a = c - a.work->p.x, r_b = c - b.work->p.x;
-  const Row6 J_a = normal_row(g.n, r_a), J_b = normal_row(g.n, r_b);
+  state.n = g.n;
+  state.r_a = c - a.work->p.x;
+  state.r_b = c - b.work->p.x;
+  const Row6 J_a = normal_row(g.n, state.r_a), J_b = normal_row(g.n, state.r_b);
   const Vec6 u_a = velocity(*a.work), u_b = velocity(*b.work);
   const double v_n = J_b.dot(u_b) - J_a.dot(u_a);  // b's normal velocity relative to a's
   Vec6 friction_a = Vec6::Zero(), friction_b = Vec6::Zero();
   if (law.in_contact) {
-    const Eigen::Vector3d v_rel = (u_a.head<3>() + u_a.tail<3>().cross(r_a)) -
-                                  (u_b.head<3>() + u_b.tail<3>().cross(r_b));
-    const Eigen::Vector3d f_t = pair_friction_on_a_N(
-        s, law.spring_N - law.damping_N_s_m * v_n, law.damping_N_s_m, v_rel - v_rel.dot(g.n) * g.n);
-    friction_a = wrench(f_t, r_a);
-    friction_b = wrench(-f_t, r_b);
+    const Eigen::Vector3d v_rel = relative_point_velocity(u_a, state.r_a, u_b, state.r_b);
+    const Eigen::Vector3d f_t = friction_on_a(s, state, law, bodies, g.h_m,
+                                              law.spring_N - law.damping_N_s_m * v_n,
+                                              v_rel - v_rel.dot(g.n) * g.n);
+    friction_a = wrench(f_t, state.r_a);
+    friction_b = wrench(-f_t, state.r_b);
     out.in_contact = true;
     out.overlap_fraction = -g.h_m / bodies.reduced_radius_m();
   }
@@ -126,9 +154,18 @@ PairOutcome add_pair_terms(const PairSettings& s, PairGapQuery& query, PairSide 
   return out;
 }
 
+void advance_pair_spring(PairState& st, const Vec6& u_a_new, const Vec6& u_b_new, double dt_s) {
+  if (!st.spring_on) {
+    st.stretch_m.setZero();
+    return;
+  }
+  const Eigen::Vector3d v = relative_point_velocity(u_a_new, st.r_a, u_b_new, st.r_b);
+  st.stretch_m += (v - v.dot(st.n) * st.n) * dt_s;
+}
+
 void PairQueries::keep_only(const std::vector<std::pair<int, int>>& pairs) {
-  for (auto it = queries_.begin(); it != queries_.end();)
-    it = std::binary_search(pairs.begin(), pairs.end(), it->first) ? std::next(it) : queries_.erase(it);
+  for (auto it = states_.begin(); it != states_.end();)
+    it = std::binary_search(pairs.begin(), pairs.end(), it->first) ? std::next(it) : states_.erase(it);
 }
 
 }  // namespace bubbledem

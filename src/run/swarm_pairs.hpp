@@ -43,18 +43,32 @@ struct PairSide {
   StepWork* work;
 };
 
-// The pair's normal law (spring, dashpot, lubrication) and friction, added to both sides'
-// PairTerms: implicit in each particle's own velocity, the other's explicit.
-PairOutcome add_pair_terms(const PairSettings& s, PairGapQuery& query, PairSide a, PairSide b);
+// What a pair keeps from step to step: its gap query's workspace (GJK's warm start) and, in
+// contact, its tangential spring's stretch with what the step's end needs to advance it.
+struct PairState {
+  PairGapQuery query;
+  Eigen::Vector3d stretch_m = Eigen::Vector3d::Zero();  // xi, in the tangent plane
+  bool spring_on = false;  // the spring acts in this step (in contact, pressed, stiffness > 0)
+  Eigen::Vector3d n, r_a, r_b;  // this step's normal and contact arms
+};
 
-// Every candidate's gap query keeps its workspace from step to step (GJK's warm start).
+// The pair's normal law (spring, dashpot, lubrication) and friction, added to both sides'
+// PairTerms: implicit in each particle's own velocity, the other's explicit. The tangential
+// spring acts with its stretch at the step's start.
+PairOutcome add_pair_terms(const PairSettings& s, PairState& state, PairSide a, PairSide b);
+
+// After the step (its new velocities u_a', u_b'): the spring stretched by the contact points'
+// tangential relative displacement v_t' dt, as the pose moves with the new velocity.
+void advance_pair_spring(PairState& state, const Vec6& u_a_new, const Vec6& u_b_new, double dt_s);
+
+// Every candidate pair's state, kept while it stays a candidate.
 class PairQueries {
  public:
-  PairGapQuery& operator[](std::pair<int, int> ij) { return queries_[ij]; }
+  PairState& operator[](std::pair<int, int> ij) { return states_[ij]; }
   void keep_only(const std::vector<std::pair<int, int>>& pairs);
 
  private:
-  std::map<std::pair<int, int>, PairGapQuery> queries_;
+  std::map<std::pair<int, int>, PairState> states_;
 };
 
 }  // namespace bubbledem

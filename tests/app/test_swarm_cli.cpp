@@ -71,6 +71,8 @@ TEST_CASE("swarm refuses bad input before anything is written", "[swarm][cli]") 
   expect_refused("[swarm]\ncount = 2.5\n", "", "whole number");
   expect_refused("[swarm]\ncount = 2\ncolour = 3\n", "", "unknown key 'swarm.colour'");
   expect_refused(kTwo, "--set swarm.restitution=1.5", "swarm.restitution");
+  expect_refused(kTwo, "--set swarm.tangential_spring=1", "swarm.tangential_spring");
+  expect_refused(kTwo, "--set swarm.tangential_stiffness_ratio=0", "swarm.tangential_stiffness_ratio");
   expect_refused(kTwo, "--set swarm.positions_um=[[0,0,700],[10,0,700]]", "particles 0 and 1 overlap");
   expect_refused(kTwo, "--set swarm.count=3", "2 positions for count = 3");
   expect_refused("[swarm]\ncount = 5000\ncloud_radius_um = 100\ncloud_height_um = 100\n", "",

@@ -245,6 +245,8 @@ TEST_CASE("write_swarm: experiment.toml is the base experiment and a [swarm] tab
   CHECK(s["poisson_ratio"].value<double>() == p.poisson_ratio);
   CHECK(s["restitution"].value<double>() == p.restitution);
   CHECK(s["friction_coefficient"].value<double>() == p.friction_coefficient);
+  CHECK(s["tangential_spring"].value<bool>() == p.tangential_spring);
+  CHECK(s["tangential_stiffness_ratio"].value<double>() == p.tangential_stiffness_ratio);
   CHECK(s["lubrication"].value<bool>() == false);
   CHECK(s["lubrication_range_diameters"].value<double>() == p.lubrication_range_diameters);
   CHECK(s["lubrication_min_gap_nm"].value<double>().value() == Approx(20));

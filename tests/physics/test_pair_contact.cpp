@@ -194,9 +194,85 @@ TEST_CASE("pair step limit: a twentieth of the contact, the approach, else none"
   CHECK(pair_step_limit_s(s, b, 1e-6, 0.1, 0.1) == inf);       // receding
   CHECK(pair_step_limit_s(s, b, 20e-6, -0.1, 0.1) == inf);     // beyond the range (10 um)
   s.contact = PairContactModel::hertz;
+  s.tangential_spring = false;
   double e_star = s.youngs_modulus_Pa / (2 * (1 - s.poisson_ratio * s.poisson_ratio));
   double k = 2 * e_star * std::sqrt(25e-6 * 1e-8);  // at delta = 10 nm
   CHECK(pair_step_limit_s(s, b, -1e-8, -0.1, 0.1) ==
         Approx(kPi * std::sqrt(m / k) / 20).epsilon(1e-12));
   CHECK(std::isfinite(pair_step_limit_s(s, b, -1e-300, 0.0, 0.1)));
+  // With Mindlin's spring, k_t = 2 (1 - nu) / (2 - nu) k: the tangential period, pi
+  // sqrt(2 m* / (7 k_t)), is the shorter.
+  s.tangential_spring = true;
+  const double k_t = 2 * (1 - s.poisson_ratio) / (2 - s.poisson_ratio) * k;
+  CHECK(pair_step_limit_s(s, b, -1e-8, -0.1, 0.1) ==
+        Approx(kPi * std::sqrt(2 * m / (7 * k_t)) / 20).epsilon(1e-12));
+}
+
+TEST_CASE("the tangential spring: ratio x k_n, Mindlin's no-slip stiffness, none apart", "[pair]") {
+  PairSettings s;
+  s.stiffness_N_m = 20;
+  const PairBodies b = bodies(40e-6, 60e-6, 1e-9, 3e-9);  // R* = 24 um
+  CHECK(pair_tangential_stiffness_N_m(s, b, -1e-8) == Approx(20.0 * 2 / 7).epsilon(1e-15));
+  s.tangential_stiffness_ratio = 0.5;
+  CHECK(pair_tangential_stiffness_N_m(s, b, -1e-8) == Approx(10.0).epsilon(1e-15));
+  CHECK(pair_tangential_stiffness_N_m(s, b, 1e-9) == 0);  // apart
+  s.contact = PairContactModel::hertz;
+  for (double nu : {0.0, 0.25, 0.45}) {
+    s.poisson_ratio = nu;
+    // Mindlin (1949; Johnson, Contact Mechanics, eq. 7.41): k_t = 8 a G / (2 (2 - nu)) for two
+    // spheres of shear modulus G, a = sqrt(R* delta); against Hertz's normal 2 E* a the ratio
+    // 2 (1 - nu) / (2 - nu), independent of the size.
+    const double delta = 3e-8, a = std::sqrt(24e-6 * delta), G = s.youngs_modulus_Pa / (2 * (1 + nu));
+    const double k_t = pair_tangential_stiffness_N_m(s, b, -delta);
+    CHECK(k_t == Approx(8 * a * G / (2 * (2 - nu))).epsilon(1e-13));
+    const double k_n = 2 * s.youngs_modulus_Pa / (2 * (1 - nu * nu)) * a;
+    CHECK(k_t / k_n == Approx(2 * (1 - nu) / (2 - nu)).epsilon(1e-13));
+  }
+  s.tangential_spring = false;
+  CHECK(pair_tangential_stiffness_N_m(s, b, -1e-8) == 0);
+}
+
+// A contact point dragged at a steady v_t under a steady normal force: the spring's force
+// grows as k_t v_t t until it reaches mu f_n at t* = mu f_n / (k_t v_t), then slides at mu f_n
+// with its stretch held at mu f_n / k_t; a reversal unloads it elastically.
+TEST_CASE("the tangential spring sticks, then slides at mu f_n", "[pair]") {
+  PairSettings s;
+  s.friction_coefficient = 0.4;
+  const double f_n = 1e-6, k_t = 2000, v = 1e-3, dt = 1e-8;
+  const Eigen::Vector3d dir(0.6, 0, 0.8);
+  const double t_star = s.friction_coefficient * f_n / (k_t * v);  // 2e-7 s
+  Eigen::Vector3d xi = Eigen::Vector3d::Zero();
+  for (int k = 1; k <= 40; ++k) {
+    xi += v * dt * dir;
+    const TangentialOutcome o = pair_tangential_force(s, f_n, k_t, 0, xi, v * dir);
+    xi = o.stretch_m;
+    const double t = k * dt;
+    const double expected = std::min(k_t * v * t, s.friction_coefficient * f_n);
+    CHECK(o.force_on_a_N.norm() == Approx(expected).epsilon(1e-12));
+    CHECK((o.force_on_a_N.normalized() + dir).norm() < 1e-12);
+    if (std::abs(t - t_star) > 0.5 * dt) CHECK(o.sliding == (t > t_star));
+  }
+  CHECK(xi.norm() == Approx(s.friction_coefficient * f_n / k_t).epsilon(1e-12));
+  // Back the other way by a tenth of the held stretch: elastic, k_t x the stretch left.
+  xi -= 0.1 * xi;
+  const TangentialOutcome back = pair_tangential_force(s, f_n, k_t, 0, xi, -v * dir);
+  CHECK_FALSE(back.sliding);
+  CHECK(back.force_on_a_N.norm() == Approx(0.9 * s.friction_coefficient * f_n).epsilon(1e-12));
+  // With a dashpot the cap holds the sum, and the stretch is what the cap leaves the spring.
+  const TangentialOutcome damped = pair_tangential_force(s, f_n, k_t, 1e-4, xi, v * dir);
+  CHECK(damped.sliding);
+  CHECK(damped.force_on_a_N.norm() == Approx(s.friction_coefficient * f_n).epsilon(1e-12));
+  CHECK((-k_t * damped.stretch_m - 1e-4 * v * dir - damped.force_on_a_N).norm() < 1e-18);
+  // Not pressed, or frictionless: nothing, and the spring lets go.
+  CHECK(pair_tangential_force(s, 0, k_t, 0, xi, v * dir).stretch_m.norm() == 0);
+  s.friction_coefficient = 0;
+  CHECK(pair_tangential_force(s, f_n, k_t, 0, xi, v * dir).force_on_a_N.norm() == 0);
+}
+
+TEST_CASE("a stretch turns into the new tangent plane, its length kept", "[pair]") {
+  const Eigen::Vector3d xi(3e-9, 4e-9, 0), n = Eigen::Vector3d(0.1, 0.2, 1).normalized();
+  const Eigen::Vector3d r = rotated_stretch_m(xi, n);
+  CHECK(std::abs(r.dot(n)) < 1e-24);
+  CHECK(r.norm() == Approx(5e-9).epsilon(1e-14));
+  CHECK(rotated_stretch_m(xi, Eigen::Vector3d::UnitZ()) == xi);
 }

@@ -67,6 +67,43 @@ SwarmResult head_on(PairContactModel model, double restitution, double steps_per
   return run_swarm(p, s);
 }
 
+// The same, oblique: b also moves at -w/2 along y and a at +w/2 (no spin), elastic (e = 1,
+// no dashpot), friction mu, at 400 steps per contact period. Offset along y so that their
+// centres are level at the middle of the contact: the line of centres then turns from -theta
+// to +theta and the normal force's y impulse cancels (level at first touch, it would be
+// 2 m* v_n theta, 20 % of w = 0.02 m/s).
+SwarmResult oblique(double w_m_s, double mu, bool spring, double ratio) {
+  Params p;
+  for (auto& on : p.forces_on) on = false;
+  p.max_time_s = 0.004;
+  p = resolved(p);
+  SwarmSettings s;
+  s.count = 2;
+  s.pair.restitution = 1;
+  s.pair.friction_coefficient = mu;
+  s.pair.tangential_spring = spring;
+  s.pair.tangential_stiffness_ratio = ratio;
+  s.pair.lubrication = false;
+  s.pair.stiffness_N_m = 10;
+  s.pair.steps_per_contact = 400;
+  const double z = 4 * p.bubble_radius_m, gap = 10e-6, R = p.particle_diameter_m / 2;
+  s.positions_m = {{-R - gap / 2, 0, z}, {R + gap / 2, 0, z}};
+  const double m_star = p.particle_density_kg_m3 * std::numbers::pi / 6 * std::pow(2 * R, 3) / 2;
+  const double t_mid = gap / 0.1 + std::numbers::pi * std::sqrt(m_star / s.pair.stiffness_N_m) / 2;
+  const double dy = w_m_s * t_mid;  // b's y above a's at release
+  s.positions_m = {{-R - gap / 2, -dy / 2, z}, {R + gap / 2, dy / 2, z}};
+  s.velocities_m_s = {{0.05, w_m_s / 2, 0}, {-0.05, -w_m_s / 2, 0}};
+  return run_swarm(p, s);
+}
+
+// After the collision: the tangential (y) velocity of a's contact point relative to b's,
+// (v_a - v_b)_y + R (omega_a + omega_b)_z (a's contact arm +R x, b's -R x).
+double tangential_point_speed(const SwarmResult& r) {
+  const Sample &a = r.particles[0].result.samples.back(), &b = r.particles[1].result.samples.back();
+  const double R = r.base.particle_diameter_m / 2;
+  return a.v.y() - b.v.y() + R * (a.omega.z() + b.omega.z());
+}
+
 double separation_speed(const SwarmResult& r) {
   return r.particles[1].result.samples.back().v.x() - r.particles[0].result.samples.back().v.x();
 }
@@ -171,4 +208,26 @@ TEST_CASE("a pile on the bubble's lower hemisphere comes to static equilibrium",
     CHECK(end.x.z() < -0.9 * p.bubble_radius_m);  // at the bottom
     CHECK(q.residual_force_N < 1e-6 * weight);
   }
+}
+
+// Oblique elastic impacts of two equal spheres against the closed forms of linear springs
+// (Maw, Barber & Fawcett 1976; Walton 1993). The contact point's tangential motion has the
+// effective mass 2 m*/7 (rotation included): with k_t = 2/7 k_n it oscillates at the normal
+// contact's frequency, the ratio of tangential to normal force stays (2/7) w / v_n, and below
+// mu the contact sticks throughout and leaves with its tangential velocity reversed. In gross
+// slip the tangential impulse is mu x the normal one, 2 m* v_n: the contact point slows by
+// 7 mu v_n (v_n = 0.1 m/s, the approach speed). (For other k_t the force ratio grows without
+// bound as the normal force vanishes: the contact slips at the end, no simple closed form.)
+TEST_CASE("oblique impacts: the tangential spring's stick reverses, slip loses mu's impulse", "[swarm]") {
+  const double w = 0.02;  // stick: (2/7) w / v_n = 0.057 < mu = 0.5
+  const double reversed = tangential_point_speed(oblique(w, 0.5, true, 2.0 / 7));
+  const double no_spring = tangential_point_speed(oblique(w, 0.5, false, 2.0 / 7));
+  const double w_slip = 0.2, mu_slip = 0.05;  // slips from the start: (2/7) w > mu v_n
+  const double slip = tangential_point_speed(oblique(w_slip, mu_slip, true, 2.0 / 7));
+  INFO("stick, k_t = 2/7 k_n: " << reversed << " m/s (closed form " << -w << "); no spring: "
+       << no_spring << "; slip: " << slip << " (" << w_slip - 7 * mu_slip * 0.1 << ")");
+  CHECK(reversed == Approx(-w).epsilon(0.002));
+  CHECK(slip == Approx(w_slip - 7 * mu_slip * 0.1).epsilon(0.002));
+  // Without the spring an elastic contact (no dashpot to regularize with) has no friction.
+  CHECK(no_spring == Approx(w).epsilon(0.001));
 }

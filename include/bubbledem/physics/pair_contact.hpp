@@ -1,7 +1,7 @@
 #pragma once
 // Particle-particle interaction laws of a swarm (docs/swarm.md): a contact spring-dashpot
 // (linear, or Hertz with Tsuji's damping), Coulomb friction, and pairwise squeeze-film
-// lubrication with the pair's reduced radius. Pure functions of one pair's geometry and
+// lubrication with the pair's reduced radius; the tangential spring. Pure functions of one pair's geometry and
 // relative velocity.
 //
 // Conventions: n is the unit normal from particle a to particle b; h the signed surface gap
@@ -51,8 +51,33 @@ Eigen::Vector3d pair_friction_on_a_N(const PairSettings& s, double normal_force_
                                      double regularization_N_s_m,
                                      const Eigen::Vector3d& v_t_a_rel_b_m_s);
 
+// The tangential spring's stiffness k_t while in contact (h < 0; 0 when apart or the spring
+// is off): linear, tangential_stiffness_ratio x k_n; Hertz, Mindlin's (1949) no-slip
+// 8 G* sqrt(R* delta), G* = G / (2 (2 - nu)), G = E / (2 (1 + nu)) for two spheres of the same
+// material, which is 2 (1 - nu) / (2 - nu) of Hertz's normal stiffness 2 E* sqrt(R* delta).
+double pair_tangential_stiffness_N_m(const PairSettings& s, const PairBodies& b, double h_m);
+
+// Cundall & Strack's tangential law on a, from the spring's stretch xi (a's contact point's
+// displacement against b's since the contact began, in the tangent plane) and the tangential
+// relative velocity v_t of a against b: F = -k_t xi - gamma_t v_t, capped at mu |f_n|; when
+// capped (sliding) the stretch is cut to what the cap holds, xi = -(F + gamma_t v_t) / k_t.
+struct TangentialOutcome {
+  Eigen::Vector3d force_on_a_N = Eigen::Vector3d::Zero();
+  Eigen::Vector3d stretch_m = Eigen::Vector3d::Zero();  // xi after the cap
+  bool sliding = false;
+};
+TangentialOutcome pair_tangential_force(const PairSettings& s, double normal_force_N,
+                                        double stiffness_N_m, double damping_N_s_m,
+                                        const Eigen::Vector3d& stretch_m,
+                                        const Eigen::Vector3d& v_t_a_rel_b_m_s);
+
+// A stretch carried to the present tangent plane (normal n): its normal part removed and its
+// length kept (the contact frame's rotation, Luding 2008).
+Eigen::Vector3d rotated_stretch_m(const Eigen::Vector3d& stretch_m, const Eigen::Vector3d& n);
+
 // The largest step that resolves the pair: a twentieth of the contact's period (linear:
-// pi sqrt(m/k); Hertz: at the present stiffness), and an approach closing at most
+// pi sqrt(m/k); Hertz: at the present stiffness) and of its tangential spring's, pi
+// sqrt(2 m* / (7 k_t)) (a sphere pair's contact point's effective mass), and an approach closing at most
 // gap_fraction of the gap above the roughness. Infinity for a pair beyond every range.
 double pair_step_limit_s(const PairSettings& s, const PairBodies& b, double h_m, double v_n_m_s,
                          double gap_fraction);
