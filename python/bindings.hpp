@@ -13,6 +13,7 @@ void bind_config(pybind11::module_& m);    // config_defaults(), config()
 void bind_critical(pybind11::module_& m);  // critical(), shape()
 void bind_study(pybind11::module_& m);     // study()
 void bind_swarm(pybind11::module_& m);     // swarm() and the Swarm it returns
+void bind_efficiency(pybind11::module_& m);  // efficiency()
 
 // A bubbledem.Run of a result (the swarm's particles share their swarm's result through it).
 pybind11::object wrap_run(std::shared_ptr<const TrajectoryResult> result);

@@ -80,3 +80,9 @@ class Swarm:
 def swarm(experiment: PathLike, *, settings: Optional[Mapping[str, SettingValue]] = None,
           progress: Optional[Callable[[float, int, int], Any]] = None) -> Swarm:
     """Run a swarm experiment (a [swarm] table); "swarm.KEY" settings go to that table."""
+
+def efficiency(experiment: Optional[PathLike] = None, *, shape: Optional[PathLike] = None,
+               theta_deg: Optional[float] = None, posture: Optional[int] = None,
+               settings: Optional[Mapping[str, SettingValue]] = None,
+               progress: Optional[Callable[[str, int, int], Any]] = None) -> dict[str, Any]:
+    """efficiency.json of `bubbledem efficiency` as a dict."""

@@ -65,4 +65,14 @@ inline constexpr const char* swarm_series = R"(series.csv as a dict of numpy arr
 inline constexpr const char* swarm_particles = R"(Every particle's trajectory as a list of Run, in the swarm's order (Run.summary is its summary without the swarm's id, detachments and residual force; Run.save writes simulate's files for it). The same list each time.)";
 inline constexpr const char* swarm_save = R"(Write swarm.json, series.csv, trajectories.csv and experiment.toml to dir, as `bubbledem swarm --out dir` does; vtk=True also writes dir/vtk/swarm.pvd, snapshots at least vtk_interval_ms of simulated time apart (as --vtk, --vtk-interval-ms).)";
 
+inline constexpr const char* efficiency = R"(The collision, attachment and collection efficiencies (`bubbledem efficiency`): the efficiency.json dict.
+
+Keywords as simulate() (no x0_um: the search varies it): E_c from the grazing offset found by
+bisection, E_a from efficiency.samples release offsets uniform in the particle's flux, E =
+E_c E_a, the bubble's Reynolds number, the Sutherland, Gaudin, Yoon-Luttrell and
+Weber-Paddock correlations (flow.model, bubble.rise_velocity_mm_s, efficiency.*; docs/flow.md).
+progress: a callable progress(phase, index, total) called before every trajectory instead of
+the log lines (phase "grazing" or "attachment", index from 0, total 0 during the bisection);
+an exception raised by it stops the search and is raised again.)";
+
 }  // namespace bubbledem::python::docs

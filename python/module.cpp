@@ -19,4 +19,5 @@ PYBIND11_MODULE(bubbledem, m) {
   bp::bind_critical(m);
   bp::bind_study(m);
   bp::bind_swarm(m);
+  bp::bind_efficiency(m);
 }

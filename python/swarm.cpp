@@ -7,6 +7,7 @@
 #include "bubbledem/io/swarm_writer.hpp"
 #include "bubbledem/run/swarm.hpp"
 #include "python/bindings.hpp"
+#include "python/callback.hpp"
 #include "python/columns.hpp"
 #include "python/convert.hpp"
 #include "python/docs.hpp"
@@ -21,41 +22,21 @@ struct Swarm {
   py::object series, particles;  // made on first use
 };
 
-// Thrown through run_swarm when the progress callback raised; raised again once it stopped.
-struct CallbackFailed : std::exception {};
-
-struct ProgressRelay {
-  py::object target;
-  std::shared_ptr<py::error_already_set> error;
-
-  void operator()(double t_s, int captured, int active) {
-    py::gil_scoped_acquire gil;
-    try {
-      target(t_s, captured, active);
-    } catch (py::error_already_set& e) {
-      error = std::make_shared<py::error_already_set>(std::move(e));
-      throw CallbackFailed{};
-    }
-  }
-};
-
 Swarm swarm(const py::object& experiment, const py::object& settings, const py::object& progress) {
   const RunInputs in = run_inputs(experiment, py::none(), {}, {}, {}, settings);
-  auto relay = std::make_shared<ProgressRelay>();
+  auto callback = std::make_shared<Callback>(progress);
   SwarmProgressFn on_progress;
-  if (!progress.is_none()) {
-    relay->target = progress;
-    on_progress = [relay](double t_s, int captured, int active) { (*relay)(t_s, captured, active); };
-  }
+  if (!progress.is_none())
+    on_progress = [callback](double t_s, int captured, int active) { (*callback)(t_s, captured, active); };
   std::shared_ptr<const SwarmResult> r;
   try {
     py::gil_scoped_release free;
     const SwarmExperiment x = load_swarm_experiment(in.experiment, {}, in.settings);
     r = std::make_shared<const SwarmResult>(run_swarm(x.base, x.swarm, on_progress));
   } catch (const CallbackFailed&) {
-    throw py::error_already_set(*relay->error);
+    callback->raise();
   }
-  relay->target = py::object();
+  callback->release();
   return Swarm{std::move(r), {}, {}};
 }
 
