@@ -45,3 +45,18 @@ def read_csv_columns(path):
 def read_json(path):
     with open(path) as f:
         return json.load(f)
+
+
+def check_progress_stops(test, run, after):
+    """run(progress) with a progress callable that raises at its call number `after`: the
+    exception comes back out of run and no call follows it."""
+    calls = []
+
+    def stop(*args):
+        calls.append(args)
+        if len(calls) == after:
+            raise KeyboardInterrupt(f"stopped at call {after}")
+
+    with test.assertRaisesRegex(KeyboardInterrupt, f"stopped at call {after}"):
+        run(stop)
+    test.assertEqual(len(calls), after)

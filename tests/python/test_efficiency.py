@@ -5,7 +5,7 @@ import os
 import unittest
 
 import bubbledem
-from cli import cli_error, read_json, run_cli, scratch
+from cli import check_progress_stops, cli_error, read_json, run_cli, scratch
 
 # Interception of a 20 um neutrally buoyant particle in potential flow (the cheapest case).
 SETTINGS = {"flow.model": "potential", "bubble.rise_velocity_mm_s": 1, "numerics.max_dt_s": 5e-3,
@@ -41,16 +41,7 @@ class EfficiencyEqualsCli(unittest.TestCase):
         self.assertEqual(len(calls), mine["trajectories"])
 
     def test_an_exception_of_progress_stops_the_search_and_is_raised(self):
-        calls = []
-
-        def stop(phase, index, total):
-            calls.append(phase)
-            if len(calls) == 2:
-                raise KeyboardInterrupt("enough")
-
-        with self.assertRaisesRegex(KeyboardInterrupt, "enough"):
-            bubbledem.efficiency(settings=SETTINGS, progress=stop)
-        self.assertEqual(len(calls), 2)
+        check_progress_stops(self, lambda progress: bubbledem.efficiency(settings=SETTINGS, progress=progress), 2)
 
     def test_bad_input_raises_the_command_lines_message(self):
         for settings in [{"efficiency.samples": 0}, {"flow.model": "turbulent"}]:

@@ -8,7 +8,7 @@ import unittest
 import numpy as np
 
 import bubbledem
-from cli import cli_error, read_csv_columns, read_json, run_cli, scratch
+from cli import check_progress_stops, cli_error, read_csv_columns, read_json, run_cli, scratch
 
 # Three particles, the second (110 um) landing on the first (100 um) on the bubble's top, for 0.06 s.
 EXPERIMENT = """[run]
@@ -141,17 +141,7 @@ class SwarmInputsAndProgress(unittest.TestCase):
         self.assertLessEqual(calls[-1][0], s.series["t_s"][-1])
 
     def test_an_exception_of_progress_stops_the_swarm_and_is_raised(self):
-        calls = []
-
-        def stop(t_s, captured, active):
-            calls.append(t_s)
-            if len(calls) == 3:
-                raise KeyboardInterrupt("stop here")
-
-        with self.assertRaisesRegex(KeyboardInterrupt, "stop here"):
-            bubbledem.swarm(self.file, progress=stop)
-        self.assertEqual(len(calls), 3)
-
+        check_progress_stops(self, lambda progress: bubbledem.swarm(self.file, progress=progress), 3)
 
 if __name__ == "__main__":
     unittest.main()

@@ -45,55 +45,59 @@ void check_alone_is_simulate(Params p, const std::string& shape_name) {
   CHECK(without_wall_time(io::trajectory_summary(got)) == without_wall_time(io::trajectory_summary(ref)));
 }
 
-// Two spheres far above the bubble, every force off but their contact: a head-on collision
-// at +-v along x.
-SwarmResult head_on(PairContactModel model, double restitution, double steps_per_contact) {
+// Two spheres far above the bubble, every force off but their contact (no lubrication, a
+// 10 N/m spring), 10 um apart along x, each approaching the other at 0.05 m/s.
+struct Collision {
   Params p;
-  for (auto& on : p.forces_on) on = false;
-  p.max_time_s = 0.004;
-  p = resolved(p);
   SwarmSettings s;
-  s.count = 2;
-  s.pair.contact = model;
-  s.pair.restitution = restitution;
-  s.pair.friction_coefficient = 0;
-  s.pair.lubrication = false;
-  s.pair.stiffness_N_m = 10;
-  s.pair.steps_per_contact = steps_per_contact;
-  s.pair.youngs_modulus_Pa = 1e7;
-  const double z = 4 * p.bubble_radius_m, gap = 10e-6, R = p.particle_diameter_m / 2;
-  s.positions_m = {{-R - gap / 2, 0, z}, {R + gap / 2, 0, z}};
-  s.velocities_m_s = {{0.05, 0, 0}, {-0.05, 0, 0}};
-  return run_swarm(p, s);
+  double R_m = 0, gap_m = 10e-6, z_m = 0;
+};
+
+Collision two_spheres() {
+  Collision c;
+  for (auto& on : c.p.forces_on) on = false;
+  c.p.max_time_s = 0.004;
+  c.p = resolved(c.p);
+  c.s.count = 2;
+  c.s.pair.lubrication = false;
+  c.s.pair.stiffness_N_m = 10;
+  c.z_m = 4 * c.p.bubble_radius_m;
+  c.R_m = c.p.particle_diameter_m / 2;
+  c.s.positions_m = {{-c.R_m - c.gap_m / 2, 0, c.z_m}, {c.R_m + c.gap_m / 2, 0, c.z_m}};
+  c.s.velocities_m_s = {{0.05, 0, 0}, {-0.05, 0, 0}};
+  return c;
 }
 
-// The same, oblique: b also moves at -w/2 along y and a at +w/2 (no spin), elastic (e = 1,
-// no dashpot), friction mu, at 400 steps per contact period. Offset along y so that their
+// Head-on, frictionless.
+SwarmResult head_on(PairContactModel model, double restitution, double steps_per_contact) {
+  Collision c = two_spheres();
+  c.s.pair.contact = model;
+  c.s.pair.restitution = restitution;
+  c.s.pair.friction_coefficient = 0;
+  c.s.pair.steps_per_contact = steps_per_contact;
+  c.s.pair.youngs_modulus_Pa = 1e7;
+  return run_swarm(c.p, c.s);
+}
+
+// Oblique: b also moves at -w/2 along y and a at +w/2 (no spin), elastic (e = 1, no
+// dashpot), friction mu, at 400 steps per contact period. Offset along y so that their
 // centres are level at the middle of the contact: the line of centres then turns from -theta
 // to +theta and the normal force's y impulse cancels (level at first touch, it would be
 // 2 m* v_n theta, 20 % of w = 0.02 m/s).
 SwarmResult oblique(double w_m_s, double mu, bool spring, double ratio) {
-  Params p;
-  for (auto& on : p.forces_on) on = false;
-  p.max_time_s = 0.004;
-  p = resolved(p);
-  SwarmSettings s;
-  s.count = 2;
-  s.pair.restitution = 1;
-  s.pair.friction_coefficient = mu;
-  s.pair.tangential_spring = spring;
-  s.pair.tangential_stiffness_ratio = ratio;
-  s.pair.lubrication = false;
-  s.pair.stiffness_N_m = 10;
-  s.pair.steps_per_contact = 400;
-  const double z = 4 * p.bubble_radius_m, gap = 10e-6, R = p.particle_diameter_m / 2;
-  s.positions_m = {{-R - gap / 2, 0, z}, {R + gap / 2, 0, z}};
-  const double m_star = p.particle_density_kg_m3 * std::numbers::pi / 6 * std::pow(2 * R, 3) / 2;
-  const double t_mid = gap / 0.1 + std::numbers::pi * std::sqrt(m_star / s.pair.stiffness_N_m) / 2;
+  Collision c = two_spheres();
+  c.s.pair.restitution = 1;
+  c.s.pair.friction_coefficient = mu;
+  c.s.pair.tangential_spring = spring;
+  c.s.pair.tangential_stiffness_ratio = ratio;
+  c.s.pair.steps_per_contact = 400;
+  const double m_star = c.p.particle_density_kg_m3 * std::numbers::pi / 6 * std::pow(2 * c.R_m, 3) / 2;
+  const double t_mid = c.gap_m / 0.1 + std::numbers::pi * std::sqrt(m_star / c.s.pair.stiffness_N_m) / 2;
   const double dy = w_m_s * t_mid;  // b's y above a's at release
-  s.positions_m = {{-R - gap / 2, -dy / 2, z}, {R + gap / 2, dy / 2, z}};
-  s.velocities_m_s = {{0.05, w_m_s / 2, 0}, {-0.05, -w_m_s / 2, 0}};
-  return run_swarm(p, s);
+  c.s.positions_m[0].y() = -dy / 2;
+  c.s.positions_m[1].y() = dy / 2;
+  c.s.velocities_m_s = {{0.05, w_m_s / 2, 0}, {-0.05, -w_m_s / 2, 0}};
+  return run_swarm(c.p, c.s);
 }
 
 // After the collision: the tangential (y) velocity of a's contact point relative to b's,
