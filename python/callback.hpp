@@ -32,10 +32,18 @@ class Callback {
     with_gil([&](const pybind11::object& f) { f(std::forward<Args>(args)...); });
   }
 
-  // With the GIL held, after the work: the kept exception raised again.
-  [[noreturn]] void raise() const { throw pybind11::error_already_set(*error_); }
-  // With the GIL held: lets go of the target.
-  void release() { target_ = pybind11::object(); }
+  // Called with the GIL held: runs work() without it, then raises the callable's kept
+  // exception if it stopped the work, and lets go of the callable.
+  template <class Work>
+  void run_without_gil(Work&& work) {
+    try {
+      pybind11::gil_scoped_release free;
+      work();
+    } catch (const CallbackFailed&) {
+      throw pybind11::error_already_set(*error_);
+    }
+    target_ = pybind11::object();
+  }
 
  private:
   pybind11::object target_;

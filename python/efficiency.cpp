@@ -24,16 +24,12 @@ py::object efficiency(const py::object& experiment, const py::object& shape,
   if (!progress.is_none())
     on_progress = [callback](const std::string& phase, int i, int n) { (*callback)(phase, i, n); };
   nlohmann::json j;
-  try {
-    py::gil_scoped_release free;
+  callback->run_without_gil([&] {
     const Params p = resolve_run_inputs(in);
     const Shape s = resolve_shape(p.shape, p.particle_diameter_m);
     const Model m = compile(p, s);
     j = efficiency_json(find_efficiency(m, on_progress), m.params, s);
-  } catch (const CallbackFailed&) {
-    callback->raise();
-  }
-  callback->release();
+  });
   return to_python(j);
 }
 

@@ -42,14 +42,10 @@ py::dict study(const py::object& path, const py::object& out, int jobs, const py
   if (!progress.is_none()) rs.on_progress = [relay](int done, int total) { (*relay)(done, total); };
   const std::string file = path_of(path);
   study::RunTotals t;
-  try {
-    py::gil_scoped_release free;
+  relay->callback.run_without_gil([&] {
     study::Study s = study::load_study(file);  // every check before anything is written
     t = study::run_study(s, rs);
-  } catch (const CallbackFailed&) {
-    relay->callback.raise();
-  }
-  relay->callback.release();
+  });
   return py::dict("cases"_a = t.cases, "resumed"_a = t.resumed, "trajectories"_a = t.trajectories,
                   "steps"_a = t.steps, "jobs"_a = rs.jobs, "failed"_a = t.failed);
 }

@@ -29,14 +29,10 @@ Swarm swarm(const py::object& experiment, const py::object& settings, const py::
   if (!progress.is_none())
     on_progress = [callback](double t_s, int captured, int active) { (*callback)(t_s, captured, active); };
   std::shared_ptr<const SwarmResult> r;
-  try {
-    py::gil_scoped_release free;
+  callback->run_without_gil([&] {
     const SwarmExperiment x = load_swarm_experiment(in.experiment, {}, in.settings);
     r = std::make_shared<const SwarmResult>(run_swarm(x.base, x.swarm, on_progress));
-  } catch (const CallbackFailed&) {
-    callback->raise();
-  }
-  callback->release();
+  });
   return Swarm{std::move(r), {}, {}};
 }
 

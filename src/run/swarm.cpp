@@ -59,6 +59,11 @@ class Swarm {
   std::unique_ptr<PairFinder> finder_;
   PairQueries queries_;
   std::vector<std::pair<int, int>> pairs_;  // this step's candidates
+  struct Spring {
+    int i, j;
+    PairState* state;  // in queries_, whose nodes stay put until the next step's keep_only
+  };
+  std::vector<Spring> springs_;  // this step's pairs whose tangential spring acts
   SwarmResult r_;
   double t_s_ = 0, next_row_s_ = 0;
   int pairs_in_range_ = 0, contacts_ = 0, detachments_ = 0;
@@ -116,12 +121,14 @@ double Swarm::pair_terms() {
   queries_.keep_only(pairs_);
   double limit = kInfinity;
   pairs_in_range_ = contacts_ = 0;
+  springs_.clear();
   for (auto [i, j] : pairs_) {
     Particle &a = ps_[i], &b = ps_[j];
     if (!a.active || !b.active) continue;
-    PairOutcome o = add_pair_terms(s_.pair, queries_[{i, j}],
-                                   {&a.member.model, &a.run->state(), &a.work},
+    PairState& state = queries_[{i, j}];
+    PairOutcome o = add_pair_terms(s_.pair, state, {&a.member.model, &a.run->state(), &a.work},
                                    {&b.member.model, &b.run->state(), &b.work});
+    if (state.spring_on) springs_.push_back({i, j, &state});
     ++r_.pair_checks;
     pairs_in_range_ += o.in_range;
     contacts_ += o.in_contact;
@@ -131,11 +138,11 @@ double Swarm::pair_terms() {
   return limit;
 }
 
-// The tangential springs of the pairs in contact, by the step's new velocities.
+// The tangential springs that acted in this step, by the step's new velocities.
 void Swarm::advance_springs(double dt_s) {
-  for (auto [i, j] : pairs_)
-    if (ps_[i].active && ps_[j].active)
-      advance_pair_spring(queries_[{i, j}], ps_[i].work.u_new, ps_[j].work.u_new, dt_s);
+  for (const Spring& sp : springs_)
+    if (ps_[sp.i].active && ps_[sp.j].active)
+      advance_pair_spring(*sp.state, ps_[sp.i].work.u_new, ps_[sp.j].work.u_new, dt_s);
 }
 
 // The smallest step any particle wants (each floored as its own step would be) and, adaptive,

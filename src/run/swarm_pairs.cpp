@@ -105,7 +105,8 @@ Eigen::Vector3d relative_point_velocity(const Vec6& u_a, const Eigen::Vector3d& 
 }
 
 // The tangential force on a: the spring's law (its stretch carried to the present tangent
-// plane and cut when sliding) or, without a spring, the regularized viscous law.
+// plane, cut when sliding, zero when the contact is not pressed) or, without a spring, the
+// regularized viscous law. Sets st.spring_on: whether the step's end advances the stretch.
 Eigen::Vector3d friction_on_a(const PairSettings& s, PairState& st, const PairNormalLaw& law,
                               const PairBodies& bodies, double h_m, double normal_force_N,
                               const Eigen::Vector3d& v_t) {
@@ -155,10 +156,6 @@ PairOutcome add_pair_terms(const PairSettings& s, PairState& state, PairSide a, 
 }
 
 void advance_pair_spring(PairState& st, const Vec6& u_a_new, const Vec6& u_b_new, double dt_s) {
-  if (!st.spring_on) {
-    st.stretch_m.setZero();
-    return;
-  }
   const Eigen::Vector3d v = relative_point_velocity(u_a_new, st.r_a, u_b_new, st.r_b);
   st.stretch_m += (v - v.dot(st.n) * st.n) * dt_s;
 }

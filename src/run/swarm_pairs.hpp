@@ -57,8 +57,9 @@ struct PairState {
 // spring acts with its stretch at the step's start.
 PairOutcome add_pair_terms(const PairSettings& s, PairState& state, PairSide a, PairSide b);
 
-// After the step (its new velocities u_a', u_b'): the spring stretched by the contact points'
-// tangential relative displacement v_t' dt, as the pose moves with the new velocity.
+// After the step (its new velocities u_a', u_b'), for a pair whose spring acted in it
+// (spring_on): the spring stretched by the contact points' tangential relative displacement
+// v_t' dt, as the pose moves with the new velocity.
 void advance_pair_spring(PairState& state, const Vec6& u_a_new, const Vec6& u_b_new, double dt_s);
 
 // Every candidate pair's state, kept while it stays a candidate.

@@ -1,8 +1,8 @@
 #pragma once
 // Particle-particle interaction laws of a swarm (docs/swarm.md): a contact spring-dashpot
-// (linear, or Hertz with Tsuji's damping), Coulomb friction, and pairwise squeeze-film
-// lubrication with the pair's reduced radius; the tangential spring. Pure functions of one pair's geometry and
-// relative velocity.
+// (linear, or Hertz with Tsuji's damping), Coulomb friction with or without a tangential
+// spring, and pairwise squeeze-film lubrication with the pair's reduced radius. Pure
+// functions of one pair's geometry, relative velocity and (the spring) stretch.
 //
 // Conventions: n is the unit normal from particle a to particle b; h the signed surface gap
 // (negative: overlap, delta = -h); v_n = n . (v_b(c) - v_a(c)) the relative normal velocity
@@ -76,9 +76,9 @@ TangentialOutcome pair_tangential_force(const PairSettings& s, double normal_for
 Eigen::Vector3d rotated_stretch_m(const Eigen::Vector3d& stretch_m, const Eigen::Vector3d& n);
 
 // The largest step that resolves the pair: a twentieth of the contact's period (linear:
-// pi sqrt(m/k); Hertz: at the present stiffness) and of its tangential spring's, pi
-// sqrt(2 m* / (7 k_t)) (a sphere pair's contact point's effective mass), and an approach closing at most
-// gap_fraction of the gap above the roughness. Infinity for a pair beyond every range.
+// pi sqrt(m/k); Hertz: at the present stiffness) and of its tangential spring's,
+// pi sqrt(2 m* / (7 k_t)) (a sphere pair's contact point's effective mass), and an approach
+// closing at most gap_fraction of the gap above the roughness. Infinity for a pair beyond every range.
 double pair_step_limit_s(const PairSettings& s, const PairBodies& b, double h_m, double v_n_m_s,
                          double gap_fraction);
 
