@@ -84,15 +84,24 @@ SwarmResult head_on(PairContactModel model, double restitution, double steps_per
 // centres are level at the middle of the contact: the line of centres then turns from -theta
 // to +theta and the normal force's y impulse cancels (level at first touch, it would be
 // 2 m* v_n theta, 20 % of w = 0.02 m/s).
-SwarmResult oblique(double w_m_s, double mu, bool spring, double ratio) {
+SwarmResult oblique(double w_m_s, double mu, bool spring, double ratio,
+                    PairContactModel model = PairContactModel::linear) {
   Collision c = two_spheres();
+  c.s.pair.contact = model;
+  c.s.pair.youngs_modulus_Pa = 1e7;
   c.s.pair.restitution = 1;
   c.s.pair.friction_coefficient = mu;
   c.s.pair.tangential_spring = spring;
   c.s.pair.tangential_stiffness_ratio = ratio;
   c.s.pair.steps_per_contact = 400;
   const double m_star = c.p.particle_density_kg_m3 * std::numbers::pi / 6 * std::pow(2 * c.R_m, 3) / 2;
-  const double t_mid = c.gap_m / 0.1 + std::numbers::pi * std::sqrt(m_star / c.s.pair.stiffness_N_m) / 2;
+  // The contact's duration: pi sqrt(m*/k) (linear); Hertz's 2.868 (m*^2 / (R* E*^2 v))^(1/5).
+  const double e_star = c.s.pair.youngs_modulus_Pa / (2 * (1 - std::pow(c.s.pair.poisson_ratio, 2)));
+  const double duration =
+      model == PairContactModel::linear
+          ? std::numbers::pi * std::sqrt(m_star / c.s.pair.stiffness_N_m)
+          : 2.868 * std::pow(m_star * m_star / (c.R_m / 2 * e_star * e_star * 0.1), 0.2);
+  const double t_mid = c.gap_m / 0.1 + duration / 2;
   const double dy = w_m_s * t_mid;  // b's y above a's at release
   c.s.positions_m[0].y() = -dy / 2;
   c.s.positions_m[1].y() = dy / 2;
@@ -234,4 +243,10 @@ TEST_CASE("oblique impacts: the tangential spring's stick reverses, slip loses m
   CHECK(slip == Approx(w_slip - 7 * mu_slip * 0.1).epsilon(0.002));
   // Without the spring an elastic contact (no dashpot to regularize with) has no friction.
   CHECK(no_spring == Approx(w).epsilon(0.001));
+  // Hertz with Mindlin's spring slips from the start too (its force ratio at first touch is
+  // 6 G*/E* x w / v_n = 2.6 > mu); the slip's loss does not depend on the normal law.
+  const double hertz_slip =
+      tangential_point_speed(oblique(w_slip, mu_slip, true, 2.0 / 7, PairContactModel::hertz));
+  INFO("Hertz-Mindlin slip: " << hertz_slip);
+  CHECK(hertz_slip == Approx(w_slip - 7 * mu_slip * 0.1).epsilon(0.002));
 }
