@@ -51,7 +51,8 @@ void bench(const std::string& name, double x0_um, const std::vector<std::string>
   for (const auto& s : sets) apply_setting(p, s);
   TrajectoryResult a = run_trajectory(p, shape);
   double q = bare_query_seconds(shape);
-  const char* film = p.film_model == FilmModel::surface ? "surface" : "paper";
+  const std::string film_model = setting_text(p, "film.model");
+  const char* film = film_model.c_str();
   auto show = [&](const char* mode, const TrajectoryResult& r) {
     double per_step = r.wall_time_s / r.steps;
     std::printf("%-12s %-8s %-8s %9.1f %10ld %10.3f %11.3f %8.2f %10.3f %10.3f\n", name.c_str(),

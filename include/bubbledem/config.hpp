@@ -88,6 +88,9 @@ Params resolve_run_inputs(const RunInputs& in);
 // The resolved parameter set: a JSON object keyed by the config keys, and the same as an
 // experiment file that repeats the run.
 nlohmann::json params_to_json(const Params& p);
+// One key's value as the experiment file spells it, strings unquoted ("surface" for film.model);
+// throws std::out_of_range for an unknown key.
+std::string setting_text(const Params& p, const std::string& key);
 std::string params_to_toml(const Params& p);
 
 }  // namespace bubbledem

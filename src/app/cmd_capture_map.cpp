@@ -10,6 +10,7 @@
 
 #include "app/commands.hpp"
 #include "app/run_options.hpp"
+#include "bubbledem/config.hpp"
 #include "bubbledem/error.hpp"
 #include "bubbledem/run/capture_map.hpp"
 #include "bubbledem/base/task_pool.hpp"
@@ -46,7 +47,7 @@ std::string title(const Params& p, const Shape& shape) {
   return fmt::format("{}{}, theta {:.1f} deg, film model {}", shape.name,
                      shape.is_sphere ? "" : fmt::format(" posture {}", p.posture),
                      p.contact_angle_rad * 180 / std::numbers::pi,
-                     p.film_model == FilmModel::paper ? "paper" : "surface");
+                     setting_text(p, "film.model"));
 }
 
 void run(const MapCli& cli) {

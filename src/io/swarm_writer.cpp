@@ -8,6 +8,7 @@
 #include "bubbledem/base/files.hpp"
 #include "bubbledem/config.hpp"
 #include "bubbledem/io/run_writer.hpp"
+#include "bubbledem/physics/pair_contact.hpp"
 #include "io/csv_rows.hpp"
 
 namespace bubbledem::io {
@@ -20,7 +21,7 @@ nlohmann::json scaled(const std::vector<double>& v, double k) {
 }
 
 nlohmann::json pair_json(const PairSettings& p) {
-  return {{"contact_model", p.contact == PairContactModel::hertz ? "hertz" : "linear"},
+  return {{"contact_model", pair_contact_model_name(p.contact)},
           {"stiffness_N_m", p.stiffness_N_m},
           {"youngs_modulus_Pa", p.youngs_modulus_Pa},
           {"poisson_ratio", p.poisson_ratio},

@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 #include <fstream>
 #include <sstream>
+#include <stdexcept>
 
 #include "bubbledem/error.hpp"
 #include "model/registry.hpp"
@@ -144,6 +145,13 @@ nlohmann::json params_to_json(const Params& p) {
   nlohmann::json j = nlohmann::json::object();
   for (const auto& k : model::keys()) j[k.name] = k.write(p);
   return j;
+}
+
+std::string setting_text(const Params& p, const std::string& key) {
+  const model::Key* k = model::find_key(key);
+  if (!k) throw std::out_of_range("setting_text: no key " + key);
+  nlohmann::json v = k->write(p);
+  return v.is_string() ? v.get<std::string>() : v.dump();
 }
 
 std::string params_to_toml(const Params& p) {

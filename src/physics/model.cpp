@@ -3,6 +3,7 @@
 #include "bubbledem/geometry/postures.hpp"
 #include "bubbledem/physics/flow_fields.hpp"
 #include "bubbledem/physics/gap.hpp"
+#include "physics/film/film_law.hpp"
 
 namespace bubbledem {
 
@@ -34,14 +35,13 @@ Model compile(const Params& params, const Shape& shape) {
   // by r_e (docs/surface_model.md); its mass and inertia stay the sharp hull's (r_e << R: a
   // relative change ~ 3 r_e A / V R).
   m.inertia_local_kg_m2 = m.derived.mass_kg * shape.inertia_per_mass_m2;
-  bool surface = p.film_model == FilmModel::surface && !shape.is_sphere;
-  m.collision_margin_m = surface ? p.edge_radius_m : 0;
+  m.film_law = make_film_law(p, shape);
+  m.contact_line_law = make_contact_line_law(p);
+  m.collision_margin_m = m.film_law->collision_margin_m(p);
   m.collision_shape = make_collision_shape(shape, m.collision_margin_m);
   if (!shape.is_sphere)
     m.hull_search = std::make_shared<const geometry::HullSearch>(
         geometry::make_hull_search(shape.vertices_m, shape.triangles));
-  if (surface)
-    m.surface = std::make_shared<const SurfaceGeometry>(make_surface_geometry(shape, p.edge_radius_m));
   return m;
 }
 

@@ -54,7 +54,78 @@ double lubrication_N_s_m(const PairSettings& s, const PairBodies& b, double h_m)
 // fraction of R* (k ~ delta^{1/2} vanishes at first touch).
 constexpr double kHertzFloorReducedRadii = 1e-6;
 
+// A pair's contact law (swarm.pair.contact_model): the elastic spring and dashpot of an
+// overlap delta > 0, the tangential spring's stiffness and the stiffness the step resolves.
+class PairLaw {
+ public:
+  virtual ~PairLaw() = default;
+  virtual const char* name() const = 0;
+  virtual void add_normal(const PairSettings& s, const PairBodies& b, double delta,
+                          PairNormalLaw& law) const = 0;
+  virtual double tangential_stiffness_N_m(const PairSettings& s, const PairBodies& b,
+                                          double h_m) const = 0;
+  virtual double step_stiffness_N_m(const PairSettings& s, const PairBodies& b,
+                                    double h_m) const = 0;
+};
+
+// f = k delta - c v_n: the linear spring-dashpot (Cundall & Strack 1979).
+class LinearPair final : public PairLaw {
+ public:
+  const char* name() const override { return "linear"; }
+  void add_normal(const PairSettings& s, const PairBodies& b, double delta,
+                  PairNormalLaw& law) const override {
+    law.spring_N = s.stiffness_N_m * delta;
+    law.stiffness_N_m = s.stiffness_N_m;
+    law.damping_N_s_m += linear_dashpot_N_s_m(s.restitution, b.reduced_mass_kg(), s.stiffness_N_m);
+  }
+  double tangential_stiffness_N_m(const PairSettings& s, const PairBodies&,
+                                  double) const override {
+    return s.tangential_stiffness_ratio * s.stiffness_N_m;
+  }
+  double step_stiffness_N_m(const PairSettings& s, const PairBodies&, double) const override {
+    return s.stiffness_N_m;
+  }
+};
+
+// f = k_n delta^{3/2} - alpha sqrt(m* k_n) delta^{1/4} v_n; d/d delta = (3/2) k_n
+// delta^{1/2} = 2 E* sqrt(R* delta). The tangential spring: Mindlin's (1949) no-slip
+// 8 G* sqrt(R* delta) (pair_contact.hpp).
+class HertzPair final : public PairLaw {
+ public:
+  const char* name() const override { return "hertz"; }
+  void add_normal(const PairSettings& s, const PairBodies& b, double delta,
+                  PairNormalLaw& law) const override {
+    double k_n = hertz_k_n(s, b);
+    law.spring_N = k_n * delta * std::sqrt(delta);
+    law.stiffness_N_m = 1.5 * k_n * std::sqrt(delta);
+    double alpha = tsuji_alpha(s.restitution);
+    law.damping_N_s_m += alpha * std::sqrt(b.reduced_mass_kg() * k_n) * std::sqrt(std::sqrt(delta));
+  }
+  double tangential_stiffness_N_m(const PairSettings& s, const PairBodies& b,
+                                  double h_m) const override {
+    const double nu = s.poisson_ratio;
+    const double g_star = s.youngs_modulus_Pa / (2 * (1 + nu)) / (2 * (2 - nu));
+    const double delta = std::max(-h_m, kHertzFloorReducedRadii * b.reduced_radius_m());
+    return 8 * g_star * std::sqrt(b.reduced_radius_m() * delta);
+  }
+  double step_stiffness_N_m(const PairSettings& s, const PairBodies& b,
+                            double h_m) const override {
+    double delta = std::max(-h_m, kHertzFloorReducedRadii * b.reduced_radius_m());
+    return 1.5 * hertz_k_n(s, b) * std::sqrt(delta);
+  }
+};
+
+// The factory: the only place that reads swarm.pair.contact_model.
+const PairLaw& pair_law(PairContactModel model) {
+  static const LinearPair linear;
+  static const HertzPair hertz;
+  if (model == PairContactModel::hertz) return hertz;
+  return linear;
+}
+
 }  // namespace
+
+const char* pair_contact_model_name(PairContactModel model) { return pair_law(model).name(); }
 
 double linear_dashpot_N_s_m(double restitution, double reduced_mass_kg, double stiffness_N_m) {
   return 2 * damping_ratio(restitution) * std::sqrt(reduced_mass_kg * stiffness_N_m);
@@ -64,23 +135,8 @@ PairNormalLaw pair_normal_law(const PairSettings& s, const PairBodies& b, double
   PairNormalLaw law;
   law.damping_N_s_m = lubrication_N_s_m(s, b, h_m);
   if (h_m >= 0) return law;
-  double delta = -h_m;
-  double m = b.reduced_mass_kg();
   law.in_contact = true;
-  if (s.contact == PairContactModel::linear) {
-    // f = k delta - c v_n: the linear spring-dashpot (Cundall & Strack 1979).
-    law.spring_N = s.stiffness_N_m * delta;
-    law.stiffness_N_m = s.stiffness_N_m;
-    law.damping_N_s_m += linear_dashpot_N_s_m(s.restitution, m, s.stiffness_N_m);
-  } else {
-    // f = k_n delta^{3/2} - alpha sqrt(m* k_n) delta^{1/4} v_n; d/d delta = (3/2) k_n
-    // delta^{1/2} = 2 E* sqrt(R* delta).
-    double k_n = hertz_k_n(s, b);
-    law.spring_N = k_n * delta * std::sqrt(delta);
-    law.stiffness_N_m = 1.5 * k_n * std::sqrt(delta);
-    double alpha = tsuji_alpha(s.restitution);
-    law.damping_N_s_m += alpha * std::sqrt(m * k_n) * std::sqrt(std::sqrt(delta));
-  }
+  pair_law(s.contact).add_normal(s, b, -h_m, law);
   return law;
 }
 
@@ -99,11 +155,7 @@ Eigen::Vector3d pair_friction_on_a_N(const PairSettings& s, double normal_force_
 
 double pair_tangential_stiffness_N_m(const PairSettings& s, const PairBodies& b, double h_m) {
   if (!s.tangential_spring || h_m >= 0) return 0;
-  if (s.contact == PairContactModel::linear) return s.tangential_stiffness_ratio * s.stiffness_N_m;
-  const double nu = s.poisson_ratio;
-  const double g_star = s.youngs_modulus_Pa / (2 * (1 + nu)) / (2 * (2 - nu));
-  const double delta = std::max(-h_m, kHertzFloorReducedRadii * b.reduced_radius_m());
-  return 8 * g_star * std::sqrt(b.reduced_radius_m() * delta);
+  return pair_law(s.contact).tangential_stiffness_N_m(s, b, h_m);
 }
 
 TangentialOutcome pair_tangential_force(const PairSettings& s, double normal_force_N,
@@ -136,11 +188,7 @@ double pair_step_limit_s(const PairSettings& s, const PairBodies& b, double h_m,
   if (h_m < 0) {
     // A twentieth of the half-period pi sqrt(m*/k) at the present stiffness (Hertz: at least
     // that of an overlap of kHertzFloorReducedRadii R*, so that it is finite at first touch).
-    double k = s.stiffness_N_m;
-    if (s.contact == PairContactModel::hertz) {
-      double delta = std::max(-h_m, kHertzFloorReducedRadii * b.reduced_radius_m());
-      k = 1.5 * hertz_k_n(s, b) * std::sqrt(delta);
-    }
+    const double k = pair_law(s.contact).step_stiffness_N_m(s, b, h_m);
     double limit = kPi * std::sqrt(m / k) / s.steps_per_contact;
     if (double k_t = pair_tangential_stiffness_N_m(s, b, h_m); k_t > 0)
       limit = std::min(limit, kPi * std::sqrt(2 * m / (7 * k_t)) / s.steps_per_contact);

@@ -10,16 +10,15 @@
 
 #include "bubbledem/error.hpp"
 #include "bubbledem/physics/flow_fields.hpp"
+#include "physics/film/film_law.hpp"
 #include "physics/forces.hpp"
 #include "physics/step_control.hpp"
 
 namespace bubbledem {
 namespace {
 
-btVector3 bt(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
-Eigen::Vector3d eig(const btVector3& v) { return {v.x(), v.y(), v.z()}; }
 btTransform pose_of(const Eigen::Quaterniond& q, const Eigen::Vector3d& x) {
-  return btTransform(btQuaternion(q.x(), q.y(), q.z(), q.w()), bt(x));
+  return btTransform(btQuaternion(q.x(), q.y(), q.z(), q.w()), to_bt(x));
 }
 
 Vec6 velocity_of(const ParticleState& s) {
@@ -29,8 +28,8 @@ Vec6 velocity_of(const ParticleState& s) {
 }
 
 void set_velocity(State& s, const Vec6& u) {
-  s.v_m_s = bt(u.head<3>());
-  s.omega_rad_s = bt(u.tail<3>());
+  s.v_m_s = to_bt(u.head<3>());
+  s.omega_rad_s = to_bt(u.tail<3>());
 }
 
 Mat6 mass_matrix(const Model& m, const State& s) {
@@ -91,9 +90,8 @@ Vec6 liquid_at(const Model& m, const Eigen::Vector3d& x) {
 // Stage "forces": every law at the start of the step, Euler's gyroscopic torque
 // -omega x (I omega) (explicit) and the fictitious forces of the motion about the bubble.
 ForceAssembly stage_forces(const Model& m, State& s, const ParticleState& p, const Mat6& M) {
-  SurfaceFilm surface{m.surface.get(), m.surface ? s.rotation() : Eigen::Matrix3d::Identity()};
-  ForceAssembly a = assemble_forces(m.params, m.derived, p, s.gap, s.film,
-                                    m.surface ? &surface : nullptr, &s.sei_cache);
+  ForceAssembly a =
+      assemble_forces(m, p, s.rotation(), s.gap, s.film, s.film_workspace.get());
   if (m.flow) {  // the drag -C_drag (u - liquid): its liquid part is explicit (docs/flow.md)
     a.liquid = liquid_at(m, p.x);
     a.F += a.C_drag * a.liquid;
@@ -109,9 +107,7 @@ ForceAssembly stage_forces(const Model& m, State& s, const ParticleState& p, con
 double stage_step_size(const Model& m, const State& s, const ParticleState& p,
                        const ForceAssembly& a) {
   if (m.params.mode == StepMode::fixed) return m.params.fixed_dt_s;
-  StepLimits lim{p.v.norm(), p.omega.norm(), a.J.dot(velocity_of(p)), s.gap.h_m,
-                 s.alpha_rate_rad_s};
-  return adaptive_dt(m.params, m.derived, a, s.film.attached, lim);
+  return adaptive_dt(m.params, m.derived, a, velocity_of(p), s.alpha_rate_rad_s);
 }
 
 // Stage "velocity": (M + dt C + dt/2 C_drag + dt^2 K) u' = (M - dt/2 C_drag) u + dt F, with
@@ -120,7 +116,7 @@ double stage_step_size(const Model& m, const State& s, const ParticleState& p,
 Vec6 stage_velocity(const Model& m, State& s, StepWork& w, double dt) {
   ForceAssembly& a = w.a;
   const PairTerms& q = w.pair;
-  use_midpoint_gap(a, m.params, m.derived, s.gap.h_m, a.J_lubrication.dot(w.u), dt);
+  use_midpoint_gap(a, m.params, m.derived, w.u, dt);
   Mat6 A = w.M + dt * a.C + 0.5 * dt * a.C_drag + dt * dt * a.K;
   Vec6 F = a.F;
   if (q.any) {  // added only when present: a lone particle's step is unchanged to the bit
@@ -139,9 +135,9 @@ void stage_pose(State& s, Vec6 u_new) {
   set_velocity(s, u_new);
   btTransform next;
   btTransformUtil::integrateTransform(s.pose, s.v_m_s, s.omega_rad_s, s.dt_s, next);
-  Eigen::Vector3d x = eig(s.pose.getOrigin()), v_new = u_new.head<3>();
+  Eigen::Vector3d x = to_eigen(s.pose.getOrigin()), v_new = u_new.head<3>();
   advance_about_bubble(x, v_new, u_new.head<3>(), s.dt_s);
-  next.setOrigin(bt(x));
+  next.setOrigin(to_bt(x));
   s.pose = next;
   u_new.head<3>() = v_new;
   set_velocity(s, u_new);
@@ -187,7 +183,7 @@ std::unique_ptr<GapQuery> make_gap_query(const Model& m) {
 }  // namespace
 
 ParticleState State::particle() const {
-  return {eig(pose.getOrigin()), eig(v_m_s), eig(omega_rad_s)};
+  return {to_eigen(pose.getOrigin()), to_eigen(v_m_s), to_eigen(omega_rad_s)};
 }
 
 Eigen::Quaterniond State::orientation() const {
@@ -207,8 +203,7 @@ State initial_state(const Model& m, const Eigen::Vector3d& x0) {
     set_velocity(s, u);
   }
   s.gap_query = make_gap_query(m);
-  s.sei_cache.extent_m = m.circumscribed_radius_m() + m.params.edge_radius_m;
-  s.sei_cache.gap_fraction = m.params.film_reuse_fraction;
+  s.film_workspace = m.film_law->workspace(m);
   stage_contact(m, s);
   return s;
 }
@@ -216,8 +211,8 @@ State initial_state(const Model& m, const Eigen::Vector3d& x0) {
 void restart(const Model& m, State& s, double t_s, long steps, const ParticleState& particle,
              const Eigen::Quaterniond& q) {
   s.pose = pose_of(q, particle.x);
-  s.v_m_s = bt(particle.v);
-  s.omega_rad_s = bt(particle.omega);
+  s.v_m_s = to_bt(particle.v);
+  s.omega_rad_s = to_bt(particle.omega);
   s.t_s = t_s;
   s.steps = steps;
   s.dt_s = 0;
@@ -254,27 +249,28 @@ bool step_needs_redo(const Model& m, const State& s, double allowed_s) {
 void end_step(const Model& m, State& s, const StepWork& w) {
   count_collapse(m.params, w.wanted_s, s);
   check_speed(m.derived, w.u_new.head<3>().norm());
-  check_step_honoured(m.params, m.derived, s.film.attached, s.gap.h_m, w.a.J.dot(w.u_new),
+  check_step_honoured(m.params, m.derived, s.film.attached, s.gap.h_m, w.a.contact().J.dot(w.u_new),
                       w.u_new.head<3>().norm(), s.dt_s);
   stage_pose(s, w.u_new);
   s.t_s += s.dt_s;
   ++s.steps;
   stage_contact(m, s);
   Vec6 pose_check;
-  pose_check << eig(s.pose.getOrigin()), s.gap.h_m, velocity_of(s.particle()).norm(),
+  pose_check << to_eigen(s.pose.getOrigin()), s.gap.h_m, velocity_of(s.particle()).norm(),
       s.film.alpha_rad;
   check_finite(s, pose_check, "position, gap or speed");
 }
 
 void step(const Model& m, State& s) {
   StepWork w = begin_step(m, s);
-  solve_step(m, s, w, floored_step_s(m, w.wanted_s));
-  for (int redo = 0; redo < kMaxRedos; ++redo) {
-    const double allowed = allowed_step_s(m, s, w);
-    if (!step_needs_redo(m, s, allowed)) break;
-    w.wanted_s = allowed;
-    solve_step(m, s, w, floored_step_s(m, allowed));
-  }
+  solve_with_redos(
+      floored_step_s(m, w.wanted_s), [&](double dt) { solve_step(m, s, w, dt); },
+      [&](double dt) {
+        const double allowed = allowed_step_s(m, s, w);
+        if (!step_needs_redo(m, s, allowed)) return dt;
+        w.wanted_s = allowed;
+        return floored_step_s(m, allowed);
+      });
   end_step(m, s, w);
 }
 

@@ -8,22 +8,29 @@
 
 namespace bubbledem {
 
-double adaptive_dt(const Params& p, const Derived& d, const ForceAssembly& a, bool attached,
-                   const StepLimits& s) {
+double adaptive_dt(const Params& p, const Derived& d, const ForceAssembly& a, const Vec6& u,
+                   double alpha_rate_rad_s) {
   double dt = p.max_dt_s;
   auto limit = [&dt](double change_allowed, double rate) {
     if (rate > 0) dt = std::min(dt, change_allowed / rate);
   };
-  limit(p.path_fraction * d.R, s.speed_m_s);
-  limit(p.max_rotation_rad, s.omega_rad_s);
-  if (!attached && s.v_n_m_s < 0 && s.h_m < d.h_L) {
-    double target = std::max(s.h_m - d.h_crit, 0.0);
-    limit(p.gap_fraction * std::max(target, 0.01 * d.h_crit), -s.v_n_m_s);
+  const Eigen::Vector3d v = u.head<3>(), omega = u.tail<3>();
+  limit(p.path_fraction * d.R, v.norm());
+  limit(p.max_rotation_rad, omega.norm());
+  bool attached = false;
+  for (const ContactRow& row : a.rows) {
+    if (!row.tracks_gap) continue;
+    attached = attached || row.film.attached;
+    const double v_n = row.J.dot(u), h = row.gap_m;
+    if (row.film.attached || !(v_n < 0) || !(h < d.h_L)) continue;
+    double target = std::max(h - d.h_crit, 0.0);
+    limit(p.gap_fraction * std::max(target, 0.01 * d.h_crit), -v_n);
   }
-  if (attached) limit(p.max_alpha_change_rad, std::abs(s.alpha_rate_rad_s));
-  double k = a.surface_stiffness_N_m;
-  if (k > 0) {
-    double c_n = a.J * (a.C + a.C_drag) * a.J.transpose();
+  if (attached) limit(p.max_alpha_change_rad, std::abs(alpha_rate_rad_s));
+  for (const ContactRow& row : a.rows) {
+    const double k = row.surface_stiffness_N_m;
+    if (!row.tracks_gap || !(k > 0)) continue;
+    double c_n = row.J * (a.C + a.C_drag) * row.J.transpose();
     dt = std::min(dt, 0.1 * std::max(c_n / k, std::sqrt(d.mass_kg / k)));
   }
   return dt;

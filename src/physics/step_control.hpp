@@ -14,20 +14,16 @@
 
 namespace bubbledem {
 
-struct StepLimits {
-  double speed_m_s, omega_rad_s, v_n_m_s, h_m, alpha_rate_rad_s;
-};
-
-// The largest step the limits allow (the caller keeps it at least numerics.min_dt_s).
-double adaptive_dt(const Params& p, const Derived& d, const ForceAssembly& a, bool attached,
-                   const StepLimits& s);
+// The largest step the limits allow at the velocity u (the caller keeps it at least
+// numerics.min_dt_s), the film and stiffness limits over every row that tracks a gap.
+double adaptive_dt(const Params& p, const Derived& d, const ForceAssembly& a, const Vec6& u,
+                   double alpha_rate_rad_s);
 
 // A step is redone (adaptive mode) when its end velocity allows less than half of it: the
 // start velocity's limits miss what the step itself does (from rest under a large
 // numerics.max_dt_s, or under a huge force). Ordinary steps, whose velocity changes little,
 // are never redone.
 constexpr double kRedoWhenOver = 2;
-constexpr int kMaxRedos = 30;
 
 // After the step, whatever the mode and bounds: a free particle's approach to the bubble in one
 // step, dt max(-v_n', 0), must stay within half the gap left before rupture (at least 1 % of

@@ -8,7 +8,6 @@
 #include <numbers>
 
 #include "bubbledem/geometry/projected_area.hpp"
-#include "physics/step_control.hpp"
 #include "run/swarm_members.hpp"
 #include "run/swarm_pairs.hpp"
 #include "run/trajectory_run.hpp"
@@ -193,14 +192,9 @@ void Swarm::end_all() {
 
 void Swarm::step() {
   for_active([&](Particle& p) { p.work = begin_step(p.member.model, p.run->state()); });
-  double dt = step_size(pair_terms());
-  solve_all(dt);
-  for (int redo = 0; redo < kMaxRedos; ++redo) {
-    const double smaller = redo_step_s(dt);
-    if (!(smaller < dt)) break;
-    dt = smaller;
-    solve_all(dt);
-  }
+  const double dt = solve_with_redos(
+      step_size(pair_terms()), [&](double dt_s) { solve_all(dt_s); },
+      [&](double dt_s) { return redo_step_s(dt_s); });
   advance_springs(dt);
   end_all();
   ++r_.steps;

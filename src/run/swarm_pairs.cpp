@@ -8,7 +8,6 @@
 namespace bubbledem {
 namespace {
 
-btVector3 bt(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
 
 using Row6 = Eigen::Matrix<double, 1, 6>;
 
@@ -73,8 +72,8 @@ std::vector<std::pair<int, int>> PairFinder::candidates(const std::vector<Eigen:
     // In micrometres: the tree fattens its leaves by a fixed margin of 0.05 (Bullet's units,
     // metres for most users: DBVT_BP_MARGIN), which in metres would be a box of 5 cm about
     // every particle and every pair a candidate.
-    const btVector3 lo = (bt(x_m[i]) - btVector3(1, 1, 1) * reach_m_[i]) * kBoxUnitsPerMetre;
-    const btVector3 hi = (bt(x_m[i]) + btVector3(1, 1, 1) * reach_m_[i]) * kBoxUnitsPerMetre;
+    const btVector3 lo = (to_bt(x_m[i]) - btVector3(1, 1, 1) * reach_m_[i]) * kBoxUnitsPerMetre;
+    const btVector3 hi = (to_bt(x_m[i]) + btVector3(1, 1, 1) * reach_m_[i]) * kBoxUnitsPerMetre;
     if (!proxies_[i])
       proxies_[i] = broadphase_.createProxy(lo, hi, SPHERE_SHAPE_PROXYTYPE, &ids_[i], 1, 1, nullptr);
     else

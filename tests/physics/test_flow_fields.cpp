@@ -14,6 +14,8 @@
 #include "bubbledem/error.hpp"
 #include "bubbledem/physics/flow_fields.hpp"
 #include "bubbledem/physics/force_model.hpp"
+#include "bubbledem/physics/model.hpp"
+#include "physics/film/film_law.hpp"
 
 using namespace bubbledem;
 using Kind = AnalyticFlow::Kind;
@@ -189,10 +191,14 @@ TEST_CASE("flow: lubrication against a mobile surface is a quarter of Taylor's",
   gap.n = Vector3d::UnitZ();
   gap.c = Vector3d(0, 0, p.bubble_radius_m);
   ParticleState s{Vector3d(0, 0, p.bubble_radius_m + 50e-6 + 1e-6), Vector3d::Zero(), Vector3d::Zero()};
-  const int lub = static_cast<int>(Force::lubrication);
-  double immobile = assemble_forces(p, derive(p, 50e-6), s, gap, {}).normal_damping[lub];
+  auto lubrication = [&] {
+    return assemble_forces(compile(p, make_sphere(100e-6)), s, Eigen::Matrix3d::Identity(), gap,
+                           {}, nullptr)
+        .damping(Force::lubrication);
+  };
+  double immobile = lubrication();
   p.bubble_surface = BubbleSurface::mobile;
-  double mobile = assemble_forces(p, derive(p, 50e-6), s, gap, {}).normal_damping[lub];
+  double mobile = lubrication();
   CHECK(immobile > 0);
   CHECK(mobile == Approx(immobile / 4).epsilon(1e-12));
 }

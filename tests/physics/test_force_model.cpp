@@ -2,7 +2,8 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
-#include "bubbledem/physics/force_model.hpp"
+#include "bubbledem/physics/model.hpp"
+#include "physics/film/film_law.hpp"
 #include "physics/forces.hpp"
 
 using namespace bubbledem;
@@ -23,7 +24,8 @@ struct Fixture {
     g.n = Eigen::Vector3d(0, 0, 1);
     g.c = Eigen::Vector3d(0, 0, 500e-6 + h) + c_offset;
     s.x = Eigen::Vector3d(0, 0, 550e-6 + h);
-    return assemble_forces(p, d, s, g, FilmState{});
+    Model m = compile(p, make_sphere(100e-6));
+    return assemble_forces(m, s, Eigen::Matrix3d::Identity(), g, FilmState{}, nullptr);
   }
   double normal(const ForceAssembly& a, Force f) { return a.normal_N[static_cast<int>(f)]; }
 };
@@ -45,7 +47,7 @@ TEST_CASE("switching a force off removes it", "[force_model]") {
   f.p.forces_on[static_cast<int>(Force::lubrication)] = false;
   auto a = f.at_gap(50e-9);
   CHECK(f.normal(a, Force::hydrophobic) == 0);
-  CHECK(a.normal_damping[static_cast<int>(Force::lubrication)] == 0);
+  CHECK(a.damping(Force::lubrication) == 0);
   CHECK(f.normal(a, Force::van_der_waals) < 0);
 }
 
@@ -54,8 +56,8 @@ TEST_CASE("net weight at the centre, lubrication only inside h_L", "[force_model
   auto far = f.at_gap(200e-6), near = f.at_gap(10e-6);
   double weight = forces::gravity_z_N(50e-6, 3300, 9.8) + forces::buoyancy_z_N(50e-6, 1000, 9.8, 0);
   CHECK(far.F.z() == Approx(weight).epsilon(1e-6));
-  CHECK(far.normal_damping[static_cast<int>(Force::lubrication)] == 0);
-  CHECK(near.normal_damping[static_cast<int>(Force::lubrication)] ==
+  CHECK(far.damping(Force::lubrication) == 0);
+  CHECK(near.damping(Force::lubrication) ==
         Approx(3.5050827126828272e-06).epsilon(1e-9));
 }
 

@@ -19,6 +19,10 @@ namespace bubbledem {
 // A Bullet pose's rotation (body -> world) as an Eigen matrix.
 Eigen::Matrix3d rotation_of(const btTransform& pose);
 
+// Bullet's and Eigen's vectors, one into the other.
+inline btVector3 to_bt(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
+inline Eigen::Vector3d to_eigen(const btVector3& v) { return {v.x(), v.y(), v.z()}; }
+
 struct Gap {
   double h_m = 0;         // signed surface distance, negative when overlapping
   Eigen::Vector3d c;      // the particle's closest point (deepest when overlapping), world

@@ -11,10 +11,12 @@
 #include "bubbledem/geometry/hull_search.hpp"
 #include "bubbledem/params.hpp"
 #include "bubbledem/physics/flow_field.hpp"
-#include "bubbledem/physics/surface_geometry.hpp"
 #include "bubbledem/shape.hpp"
 
 namespace bubbledem {
+
+class FilmLaw;         // physics/film/film_law.hpp
+class ContactLineLaw;  // physics/film/film_law.hpp
 
 struct Model {
   Params params;    // validated: the chemistry filled in (resolve_chemistry)
@@ -22,14 +24,15 @@ struct Model {
   std::shared_ptr<const Shape> shape;
   Eigen::Quaterniond release_orientation;  // body -> world at release (posture or quaternion)
   Eigen::Vector3d inertia_local_kg_m2;     // principal moments of inertia
-  // Bullet's collision shape: the exact hull (margin 0), the hull rounded by r_e (film.model =
-  // "surface"), or a btSphereShape. Only its const queries are used.
+  // The laws the settings chose (film.model, tpcl.model), each with its precomputed tables.
+  std::shared_ptr<const FilmLaw> film_law;
+  std::shared_ptr<const ContactLineLaw> contact_line_law;
+  // Bullet's collision shape: the exact hull (margin 0), the hull rounded by the film law's
+  // margin (r_e under film.model = "surface"), or a btSphereShape. Only its const queries are used.
   std::shared_ptr<const btConvexShape> collision_shape;
   // A polyhedron's search structures for the gap query (gap.hpp), else null.
   std::shared_ptr<const geometry::HullSearch> hull_search;
-  // film.model = "surface" and a polyhedron: the rounded hull's geometry (else null).
-  std::shared_ptr<const SurfaceGeometry> surface;
-  // The margin GJK measures with: r_e under the surface model, else 0.
+  // The margin GJK measures with: the film law's (r_e under the surface model), else 0.
   double collision_margin_m = 0;
   // The liquid's flow past the bubble (flow.model, docs/flow.md): null in quiescent liquid (the
   // paper's), else the field in units of the rise velocity U and the bubble radius R_b.

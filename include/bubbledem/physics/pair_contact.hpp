@@ -40,6 +40,9 @@ struct PairNormalLaw {
 
 PairNormalLaw pair_normal_law(const PairSettings& s, const PairBodies& b, double h_m);
 
+// The contact law's name ("linear", "hertz"), as swarm.pair.contact_model spells it.
+const char* pair_contact_model_name(PairContactModel model);
+
 // The linear dashpot that gives restitution e exactly for the linear spring k and reduced
 // mass m: c = 2 zeta sqrt(m k), zeta = -ln e / sqrt(pi^2 + ln^2 e).
 double linear_dashpot_N_s_m(double restitution, double reduced_mass_kg, double stiffness_N_m);

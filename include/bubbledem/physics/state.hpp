@@ -1,8 +1,8 @@
 #pragma once
 // What changes along one trajectory (DESIGN.md "step -> State"): the particle's pose and
 // velocity, its gap and film, the time, and the workspaces of the queries that keep something
-// from one step to the next (GJK's last separating axis, the surface model's integration
-// cache). The fixed part of the problem is the Model (model.hpp); step(const Model&, State&)
+// from one step to the next (GJK's last separating axis, the film law's workspace,
+// e.g. the surface model's integration cache). The fixed part of the problem is the Model (model.hpp); step(const Model&, State&)
 // advances a State by one step (step.hpp).
 #include <LinearMath/btTransform.h>
 
@@ -13,9 +13,14 @@
 #include "bubbledem/params.hpp"
 #include "bubbledem/physics/force_model.hpp"
 #include "bubbledem/physics/gap.hpp"
-#include "bubbledem/physics/surface_forces.hpp"
 
 namespace bubbledem {
+
+// What a film law keeps from one step to the next (the surface law's integration cache); each
+// law derives its own (physics/film/film_law.hpp).
+struct FilmWorkspace {
+  virtual ~FilmWorkspace() = default;
+};
 
 struct State {
   // The rigid body: Bullet's pose (centre of mass, body -> world), velocities in world axes.
@@ -32,7 +37,7 @@ struct State {
   std::array<double, kForceCount> normal_N{};  // every force's normal component, last step
   // Workspaces.
   std::unique_ptr<GapQuery> gap_query;
-  SeiCache sei_cache;  // film.model = "surface", a polyhedron
+  std::unique_ptr<FilmWorkspace> film_workspace;  // the film law's, or null
 
   ParticleState particle() const;
   Eigen::Quaterniond orientation() const;

@@ -58,4 +58,21 @@ bool step_needs_redo(const Model& m, const State& s, double allowed_s);
 // SimulationError.
 void end_step(const Model& m, State& s, const StepWork& w);
 
+// At most this many redos of one step (adaptive mode, step_needs_redo).
+constexpr int kMaxStepRedos = 30;
+
+// Solves at dt; then, while smaller(dt) gives a smaller step (a redo), solves again at it, at
+// most kMaxStepRedos times. Returns the step solved last. step() and a swarm's step use it.
+template <class Solve, class Smaller>
+double solve_with_redos(double dt, Solve&& solve, Smaller&& smaller) {
+  solve(dt);
+  for (int redo = 0; redo < kMaxStepRedos; ++redo) {
+    const double next = smaller(dt);
+    if (!(next < dt)) break;
+    dt = next;
+    solve(dt);
+  }
+  return dt;
+}
+
 }  // namespace bubbledem

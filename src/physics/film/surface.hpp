@@ -1,0 +1,9 @@
+#pragma once
+// The surface film law (surface.cpp).
+#include "physics/film/film_law.hpp"
+
+namespace bubbledem {
+
+std::shared_ptr<const FilmLaw> make_surface_film(const Shape& shape, double edge_radius_m);
+
+}  // namespace bubbledem
