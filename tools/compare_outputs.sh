@@ -3,14 +3,15 @@
 # the README's worked example and a few simulate runs (both film models, a polyhedron, VTK),
 # a critical search, a capture map, the paper's study under the paper model, the film_models
 # study (with --full) and a render, run by each binary into its own directory; every file is
-# compared with cmp, except the wall-time line of summary.json (measured, not computed) and
-# the order of a journal's lines (the order in which the jobs finished).
+# compared with cmp, except the wall-time line of summary.json (measured, not computed), the
+# order of a journal's lines and their "at" times (when the jobs finished), and shape.json's
+# mesh paths (each binary reads the meshes of its own tree).
 #   tools/compare_outputs.sh [--full] BASE_BINARY NEW_BINARY [WORK_DIR]
 # Exit 0 when every file is identical; lists the files that differ otherwise. With
 # REUSE_BASE=1 and WORK_DIR/base from an earlier comparison, the base runs are not repeated;
 # with STUDY=FILE that study (e.g. tests/data/small_study.toml) replaces the paper's, for time.
 set -euo pipefail
-usage() { sed -n '2,11p' "$0" | sed 's/^# \{0,1\}//'; }
+usage() { sed -n '2,12p' "$0" | sed 's/^# \{0,1\}//'; }
 full=0
 case "${1:-}" in
   -h|--help) usage; exit 0 ;;
@@ -58,8 +59,11 @@ while IFS= read -r -d '' f; do
   rel="${f#"$work/base/"}"
   g="$work/new/$rel"
   if [ ! -f "$g" ]; then echo "missing in new: $rel"; status=1; continue; fi
-  if [[ "$rel" == */journal.jsonl ]]; then  # appended in order of completion
-    cmp -s <(sort "$f") <(sort "$g") || { echo "differs: $rel"; status=1; }
+  if [[ "$rel" == */journal.jsonl ]]; then  # appended in order of completion, "at" the wall clock
+    cmp -s <(sed 's/"at":[0-9.e+]*,//' "$f" | sort) <(sed 's/"at":[0-9.e+]*,//' "$g" | sort) ||
+      { echo "differs: $rel"; status=1; }
+  elif [[ "$rel" == shape.json ]]; then  # "file": the mesh's path in each binary's own tree
+    cmp -s <(grep -v '"file"' "$f") <(grep -v '"file"' "$g") || { echo "differs: $rel"; status=1; }
   elif [[ "$rel" == */summary.json ]]; then
     cmp -s <(grep -v '"wall_time_s"' "$f") <(grep -v '"wall_time_s"' "$g") ||
       { echo "differs: $rel"; status=1; }

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "bubbledem/physics/model.hpp"
+#include "bubbledem/physics/step.hpp"
 #include "physics/film/film_law.hpp"
 #include "physics/step_control.hpp"
 
@@ -49,7 +50,8 @@ TEST_CASE("the paper's film is one row at the closest point, the attached film o
   // C is the row's J^T c J: for a head-on row, c in the (z, z) entry alone.
   CHECK(a.C(2, 2) == Approx(row.damping(Force::lubrication)).epsilon(1e-15));
   CHECK(a.C.norm() == Approx(std::abs(a.C(2, 2))).epsilon(1e-15));
-  ForceAssembly attached = s.at_gap(-10e-9, FilmState{true, 0.3});
+  // Past alpha = theta / 2 the capillary force stiffens with the penetration (forces.hpp).
+  ForceAssembly attached = s.at_gap(-10e-9, FilmState{true, 0.7});
   REQUIRE(attached.rows.size() == 1);
   CHECK(attached.contact().film.attached);
   CHECK(attached.contact().stiffness_N_m[static_cast<int>(Force::capillary)] > 0);

@@ -70,5 +70,5 @@ TEST_CASE("a force at an off-centre closest point exerts torque (c - x) x F", "[
   Eigen::Vector3d r = Eigen::Vector3d(0, 0, 500e-6 + 20e-9) + offset - f.s.x;
   Eigen::Vector3d expected = r.cross(Eigen::Vector3d(0, 0, Fn));
   CHECK((a.F.tail<3>() - expected).norm() < 1e-12 * std::abs(Fn) * 1e-5 + 1e-25);
-  CHECK(a.J(4) == Approx(-offset.x()));  // (r x n)_y = -r_x for n = z
+  CHECK(a.contact().J(4) == Approx(-offset.x()));  // (r x n)_y = -r_x for n = z
 }
