@@ -98,14 +98,15 @@ foreach(bench_src ${BUBBLEDEM_BENCH_SOURCES})
   get_filename_component(bench_name ${bench_src} NAME_WE)
   add_executable(${bench_name} ${bench_src})
   target_link_libraries(${bench_name} PRIVATE bubbledem_core)
+  # The tools time and generate with the library's internals (src/), not only its API.
+  target_include_directories(${bench_name} PRIVATE src)
 endforeach()
 # make_grain's files must be the same bytes on any machine: no fused multiply-add.
 target_compile_options(make_grain PRIVATE -ffp-contract=off)
-# bench_swarm times the pair search itself (src/run/swarm_pairs.hpp, not public).
-target_include_directories(bench_swarm PRIVATE src)
 target_compile_definitions(bench_swarm PRIVATE BUBBLEDEM_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 add_executable(bench_convex_hull tools/bench_convex_hull.cpp tools/quickhull_hull.cpp)
 target_link_libraries(bench_convex_hull PRIVATE bubbledem_core)
+target_include_directories(bench_convex_hull PRIVATE src)
 
 option(BUBBLEDEM_FUZZ "libFuzzer harnesses in tools/fuzz (clang; tools/fuzz.sh)" OFF)
 if(BUBBLEDEM_FUZZ)

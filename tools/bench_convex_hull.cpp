@@ -20,8 +20,8 @@
 #include <string>
 #include <vector>
 
-#include "bubbledem/geometry/convex_hull.hpp"
-#include "bubbledem/geometry/mass_properties.hpp"
+#include "geometry/convex_hull.hpp"
+#include "geometry/mass_properties.hpp"
 #include "quickhull_hull.hpp"
 
 namespace {

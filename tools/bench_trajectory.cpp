@@ -15,7 +15,7 @@
 
 #include "bubbledem/config.hpp"
 #include "bubbledem/run/trajectory.hpp"
-#include "bubbledem/physics/gap.hpp"
+#include "physics/gap_query.hpp"
 
 using namespace bubbledem;
 

@@ -26,10 +26,10 @@
 #include <tuple>
 #include <vector>
 
-#include "bubbledem/geometry/convex_hull.hpp"
-#include "bubbledem/geometry/mass_properties.hpp"
-#include "bubbledem/geometry/mesh.hpp"
-#include "bubbledem/geometry/principal_hull.hpp"
+#include "geometry/convex_hull.hpp"
+#include "geometry/mass_properties.hpp"
+#include "geometry/mesh.hpp"
+#include "geometry/principal_hull.hpp"
 
 namespace geo = bubbledem::geometry;
 using Eigen::Vector3d;

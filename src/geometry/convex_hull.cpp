@@ -10,7 +10,7 @@
 // Every hull vertex is an input point, bit for bit: a triangle's corners are taken from
 // `points` by Qhull's point id, never from Qhull's own (possibly merged) geometry, and only
 // the vertices of Qhull's facets are used (its coplanar and interior points never are).
-#include "bubbledem/geometry/convex_hull.hpp"
+#include "geometry/convex_hull.hpp"
 
 #include <Eigen/Geometry>
 #include <algorithm>

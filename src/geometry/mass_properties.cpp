@@ -8,7 +8,7 @@
 // by a triangle mesh", 2004; equivalent to Tonon, J. Math. Stat. 1 (2004) 8-11). Summing the
 // signed terms over a closed outward mesh integrates over the solid (divergence theorem).
 // Shifted to the centroid c: C_c = C - V (c-r)(c-r)^T; inertia I = tr(C_c) 1 - C_c.
-#include "bubbledem/geometry/mass_properties.hpp"
+#include "geometry/mass_properties.hpp"
 
 #include <Eigen/Geometry>
 #include <cmath>

@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "bubbledem/error.hpp"
-#include "bubbledem/geometry/mesh.hpp"
+#include "geometry/mesh.hpp"
 #include "geometry/ply_check.hpp"
 
 namespace bubbledem::geometry {

@@ -2,7 +2,7 @@
 #include <cstdint>
 #include <unordered_map>
 
-#include "bubbledem/geometry/mesh.hpp"
+#include "geometry/mesh.hpp"
 
 namespace bubbledem::geometry {
 

@@ -3,7 +3,7 @@
 #include <fstream>
 
 #include "bubbledem/error.hpp"
-#include "bubbledem/geometry/mesh.hpp"
+#include "geometry/mesh.hpp"
 
 namespace bubbledem::geometry {
 namespace {

@@ -1,9 +1,9 @@
-#include "bubbledem/geometry/principal_hull.hpp"
+#include "geometry/principal_hull.hpp"
 
 #include <cmath>
 #include <numbers>
 
-#include "bubbledem/geometry/mass_properties.hpp"
+#include "geometry/mass_properties.hpp"
 #include "geometry/principal_frame.hpp"
 
 namespace bubbledem::geometry {

@@ -15,9 +15,9 @@
 #include <optional>
 
 #include "bubbledem/error.hpp"
-#include "bubbledem/geometry/convex_hull.hpp"
-#include "bubbledem/geometry/mass_properties.hpp"
-#include "bubbledem/geometry/principal_hull.hpp"
+#include "geometry/convex_hull.hpp"
+#include "geometry/mass_properties.hpp"
+#include "geometry/principal_hull.hpp"
 #include "bubbledem/geometry/shape_library.hpp"
 
 namespace bubbledem {

@@ -1,4 +1,4 @@
-#include "bubbledem/physics/gap.hpp"
+#include "physics/gap_query.hpp"
 
 #include <algorithm>
 #include <limits>

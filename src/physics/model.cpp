@@ -1,5 +1,7 @@
 #include "bubbledem/physics/model.hpp"
 
+#include <BulletCollision/CollisionShapes/btConvexShape.h>
+
 #include "bubbledem/geometry/postures.hpp"
 #include "bubbledem/physics/flow_fields.hpp"
 #include "bubbledem/physics/gap.hpp"

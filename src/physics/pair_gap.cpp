@@ -15,7 +15,7 @@
 
 #include "bubbledem/error.hpp"
 #include "bubbledem/geometry/closest_point.hpp"
-#include "bubbledem/physics/gap.hpp"
+#include "physics/gap_query.hpp"
 
 namespace bubbledem {
 

@@ -1,7 +1,7 @@
 // Surface element integration's entry points (sei.hpp): the rounded hull's smallest gap, and
 // the integration over its faces, edges (sei_edges.cpp) and vertices. The integrator's sums
 // are in sei_integrator.cpp, its adaptive subdivision in sei_subdivision.cpp.
-#include "bubbledem/physics/sei.hpp"
+#include "physics/sei.hpp"
 
 #include <algorithm>
 #include <cmath>

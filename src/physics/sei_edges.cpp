@@ -6,7 +6,7 @@
 #include <numbers>
 
 #include "physics/forces.hpp"
-#include "bubbledem/physics/squeeze_film.hpp"
+#include "physics/squeeze_film.hpp"
 #include "physics/sei_integrator.hpp"
 #include "physics/sei_patches.hpp"
 

@@ -8,7 +8,7 @@
 
 #include "physics/forces.hpp"
 #include "physics/radial_rule.hpp"
-#include "bubbledem/physics/squeeze_film.hpp"
+#include "physics/squeeze_film.hpp"
 #include "physics/sei_patches.hpp"
 
 namespace bubbledem::sei {

@@ -12,9 +12,9 @@
 
 #include "physics/plate_laws.hpp"
 #include "physics/radial_rule.hpp"
-#include "bubbledem/physics/sei.hpp"
-#include "bubbledem/physics/squeeze_film.hpp"
-#include "bubbledem/physics/surface_geometry.hpp"
+#include "physics/sei.hpp"
+#include "physics/squeeze_film.hpp"
+#include "physics/surface_geometry.hpp"
 
 namespace bubbledem::sei {
 

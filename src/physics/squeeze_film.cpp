@@ -1,5 +1,5 @@
 // The equivalent axisymmetric squeeze film (squeeze_film.hpp, docs/surface_model.md section 3).
-#include "bubbledem/physics/squeeze_film.hpp"
+#include "physics/squeeze_film.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -11,6 +11,7 @@
 #include "bubbledem/error.hpp"
 #include "bubbledem/physics/flow_fields.hpp"
 #include "physics/film/film_law.hpp"
+#include "physics/gap_query.hpp"
 #include "physics/forces.hpp"
 #include "physics/step_control.hpp"
 
@@ -181,6 +182,11 @@ std::unique_ptr<GapQuery> make_gap_query(const Model& m) {
 }
 
 }  // namespace
+
+State::State() = default;
+State::~State() = default;
+State::State(State&&) noexcept = default;
+State& State::operator=(State&&) noexcept = default;
 
 ParticleState State::particle() const {
   return {to_eigen(pose.getOrigin()), to_eigen(v_m_s), to_eigen(omega_rad_s)};

@@ -1,11 +1,11 @@
-#include "bubbledem/physics/surface_forces.hpp"
+#include "physics/surface_forces.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <Eigen/Geometry>
 
 #include "physics/plate_laws.hpp"
-#include "bubbledem/physics/squeeze_film.hpp"
+#include "physics/squeeze_film.hpp"
 
 namespace bubbledem {
 

@@ -1,4 +1,4 @@
-#include "bubbledem/physics/surface_geometry.hpp"
+#include "physics/surface_geometry.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -7,7 +7,7 @@
 
 #include "bubbledem/error.hpp"
 #include "bubbledem/base/files.hpp"
-#include "bubbledem/render/swarm_data.hpp"
+#include "render/swarm_data.hpp"
 #include "render/compose.hpp"
 #include "render/frame_renderer.hpp"
 #include "render/staging_dir.hpp"

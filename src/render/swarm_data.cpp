@@ -1,5 +1,5 @@
 // Reading a swarm directory back, with every failure reported as file:line: what and why.
-#include "bubbledem/render/swarm_data.hpp"
+#include "render/swarm_data.hpp"
 
 #include <algorithm>
 #include <filesystem>

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "bubbledem/render/image.hpp"
-#include "bubbledem/render/swarm_data.hpp"
+#include "render/swarm_data.hpp"
 #include "bubbledem/render/view.hpp"
 #include "render/camera.hpp"
 #include "render/mesh.hpp"

@@ -9,8 +9,8 @@
 #include "bubbledem/config.hpp"
 #include "bubbledem/error.hpp"
 #include "bubbledem/geometry/postures.hpp"
-#include "bubbledem/study/records.hpp"
-#include "bubbledem/study/study_tables.hpp"
+#include "study/records.hpp"
+#include "study/study_tables.hpp"
 
 namespace bubbledem::study {
 namespace {

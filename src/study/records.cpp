@@ -1,5 +1,5 @@
 // The records built from the search's and the runs' results, in display units.
-#include "bubbledem/study/records.hpp"
+#include "study/records.hpp"
 
 #include <algorithm>
 #include <cmath>

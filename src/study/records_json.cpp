@@ -7,7 +7,7 @@
 #include <utility>
 
 #include "bubbledem/error.hpp"
-#include "bubbledem/study/records.hpp"
+#include "study/records.hpp"
 
 namespace bubbledem::study {
 namespace {

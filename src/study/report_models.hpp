@@ -6,9 +6,9 @@
 #include <string>
 #include <vector>
 
-#include "bubbledem/study/records.hpp"
+#include "study/records.hpp"
 #include "bubbledem/study/study.hpp"
-#include "bubbledem/study/study_tables.hpp"
+#include "study/study_tables.hpp"
 
 namespace bubbledem::study {
 

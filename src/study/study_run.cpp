@@ -7,7 +7,7 @@
 #include "bubbledem/base/files.hpp"
 #include "bubbledem/error.hpp"
 #include "bubbledem/io/run_writer.hpp"
-#include "bubbledem/study/study_tables.hpp"
+#include "study/study_tables.hpp"
 #include "study/report.hpp"
 #include "study/study_hash.hpp"
 

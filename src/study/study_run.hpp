@@ -10,7 +10,7 @@
 
 #include "bubbledem/base/files.hpp"
 #include "bubbledem/study/progress.hpp"
-#include "bubbledem/study/records.hpp"
+#include "study/records.hpp"
 #include "bubbledem/study/shard.hpp"
 #include "bubbledem/study/study.hpp"
 #include "bubbledem/study/study_runner.hpp"

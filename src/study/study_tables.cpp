@@ -1,4 +1,4 @@
-#include "bubbledem/study/study_tables.hpp"
+#include "study/study_tables.hpp"
 
 #include <fmt/format.h>
 

@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "bubbledem/error.hpp"
-#include "bubbledem/study/records.hpp"
+#include "study/records.hpp"
 #include "cli_runner.hpp"
 
 using namespace bubbledem;

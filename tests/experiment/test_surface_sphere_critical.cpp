@@ -16,12 +16,12 @@
 #include <cstdio>
 #include <numbers>
 
-#include "bubbledem/physics/sei.hpp"
+#include "physics/sei.hpp"
 
 #include "bubbledem/run/critical.hpp"
-#include "bubbledem/geometry/convex_hull.hpp"
-#include "bubbledem/geometry/mass_properties.hpp"
-#include "bubbledem/geometry/principal_hull.hpp"
+#include "geometry/convex_hull.hpp"
+#include "geometry/mass_properties.hpp"
+#include "geometry/principal_hull.hpp"
 #include "bubbledem/shape.hpp"
 
 using namespace bubbledem;

@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "bubbledem/geometry/convex_hull.hpp"
-#include "bubbledem/geometry/mesh.hpp"
+#include "geometry/convex_hull.hpp"
+#include "geometry/mesh.hpp"
 
 namespace solids {
 

@@ -13,8 +13,8 @@
 #include <unistd.h>
 
 #include "bubbledem/error.hpp"
-#include "bubbledem/geometry/convex_hull.hpp"
-#include "bubbledem/geometry/mass_properties.hpp"
+#include "geometry/convex_hull.hpp"
+#include "geometry/mass_properties.hpp"
 #include "geometry/solids.hpp"
 
 using Catch::Matchers::WithinRel;

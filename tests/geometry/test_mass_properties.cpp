@@ -4,9 +4,9 @@
 #include <cmath>
 #include <numbers>
 
-#include "bubbledem/geometry/mass_properties.hpp"
+#include "geometry/mass_properties.hpp"
 #include "geometry/principal_frame.hpp"
-#include "bubbledem/geometry/principal_hull.hpp"
+#include "geometry/principal_hull.hpp"
 #include "geometry/solids.hpp"
 
 using Catch::Matchers::WithinAbs;

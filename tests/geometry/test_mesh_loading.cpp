@@ -8,7 +8,7 @@
 
 #include "bubbledem/error.hpp"
 #include "bubbledem/geometry/descriptors.hpp"
-#include "bubbledem/geometry/mass_properties.hpp"
+#include "geometry/mass_properties.hpp"
 #include "bubbledem/shape.hpp"
 #include "geometry/solids.hpp"
 

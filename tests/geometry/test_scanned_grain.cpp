@@ -7,9 +7,9 @@
 #include <iterator>
 #include <string>
 
-#include "bubbledem/geometry/convex_hull.hpp"
+#include "geometry/convex_hull.hpp"
 #include "bubbledem/geometry/descriptors.hpp"
-#include "bubbledem/geometry/mesh.hpp"
+#include "geometry/mesh.hpp"
 #include "bubbledem/shape.hpp"
 #include "geometry/grain_fixture.hpp"
 #include "geometry/solids.hpp"

@@ -7,8 +7,8 @@
 #include <sstream>
 #include <string>
 
-#include "bubbledem/physics/gap.hpp"
-#include "bubbledem/physics/sei.hpp"
+#include "physics/gap_query.hpp"
+#include "physics/sei.hpp"
 #include "bubbledem/shape.hpp"
 
 namespace sei_test {

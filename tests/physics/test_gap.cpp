@@ -9,7 +9,7 @@
 #include <numbers>
 
 #include "bubbledem/geometry/closest_point.hpp"
-#include "bubbledem/physics/gap.hpp"
+#include "physics/gap_query.hpp"
 #include "bubbledem/shape.hpp"
 
 using namespace bubbledem;

@@ -11,7 +11,7 @@
 #include <random>
 
 #include "bubbledem/geometry/closest_point.hpp"
-#include "bubbledem/physics/gap.hpp"
+#include "physics/gap_query.hpp"
 #include "bubbledem/physics/pair_gap.hpp"
 #include "bubbledem/shape.hpp"
 

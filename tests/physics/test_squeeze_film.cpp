@@ -13,8 +13,8 @@
 
 #include "bubbledem/config.hpp"
 #include "bubbledem/run/trajectory.hpp"
-#include "bubbledem/physics/sei.hpp"
-#include "bubbledem/physics/squeeze_film.hpp"
+#include "physics/sei.hpp"
+#include "physics/squeeze_film.hpp"
 #include "physics/reynolds_reference.hpp"
 #include "physics/sei_fixtures.hpp"
 

@@ -6,7 +6,7 @@
 #include <Eigen/Geometry>
 
 #include "bubbledem/config.hpp"
-#include "bubbledem/physics/surface_forces.hpp"
+#include "physics/surface_forces.hpp"
 
 using namespace bubbledem;
 using Catch::Detail::Approx;

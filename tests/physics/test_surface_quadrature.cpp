@@ -11,8 +11,8 @@
 
 #include "bubbledem/config.hpp"
 #include "bubbledem/run/trajectory.hpp"
-#include "bubbledem/physics/gap.hpp"
-#include "bubbledem/physics/sei.hpp"
+#include "physics/gap_query.hpp"
+#include "physics/sei.hpp"
 #include "physics/sei_fixtures.hpp"
 
 using namespace bubbledem;

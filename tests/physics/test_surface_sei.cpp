@@ -9,8 +9,8 @@
 
 #include "physics/forces.hpp"
 #include "physics/plate_laws.hpp"
-#include "bubbledem/physics/sei.hpp"
-#include "bubbledem/physics/squeeze_film.hpp"
+#include "physics/sei.hpp"
+#include "physics/squeeze_film.hpp"
 #include "physics/reynolds_reference.hpp"
 
 using namespace bubbledem;

@@ -11,7 +11,7 @@
 #include "bubbledem/run/trajectory.hpp"
 #include "physics/forces.hpp"
 #include "bubbledem/physics/gap.hpp"
-#include "bubbledem/physics/sei.hpp"
+#include "physics/sei.hpp"
 #include "physics/sei_fixtures.hpp"
 
 using namespace bubbledem;

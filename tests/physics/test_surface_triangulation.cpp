@@ -12,7 +12,7 @@
 #include <Eigen/Geometry>
 #include <map>
 
-#include "bubbledem/physics/sei.hpp"
+#include "physics/sei.hpp"
 #include "physics/sei_fixtures.hpp"
 
 using namespace bubbledem;

@@ -9,7 +9,7 @@
 #include "bubbledem/error.hpp"
 #include "bubbledem/io/swarm_writer.hpp"
 #include "bubbledem/render/image.hpp"
-#include "bubbledem/render/swarm_data.hpp"
+#include "render/swarm_data.hpp"
 #include "bubbledem/run/swarm.hpp"
 #include "bubbledem/swarm_settings.hpp"
 #include "render/render_fixture.hpp"

@@ -11,7 +11,7 @@
 #include "bubbledem/params.hpp"
 #include "bubbledem/render/run_data.hpp"
 #include "bubbledem/shape.hpp"
-#include "bubbledem/study/records.hpp"
+#include "study/records.hpp"
 #include "bubbledem/study/study.hpp"
 #include "fuzz_support.hpp"
 #include "study/journal.hpp"

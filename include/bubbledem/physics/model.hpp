@@ -3,8 +3,6 @@
 // everything about a particle and its bubble that does not change along a trajectory, built
 // once from (Params, Shape) and shared, read-only, by every trajectory of the case and by
 // every thread that runs one. What changes along a trajectory is its State (state.hpp).
-#include <BulletCollision/CollisionShapes/btConvexShape.h>
-
 #include <Eigen/Geometry>
 #include <memory>
 
@@ -12,6 +10,8 @@
 #include "bubbledem/params.hpp"
 #include "bubbledem/physics/flow_field.hpp"
 #include "bubbledem/shape.hpp"
+
+class btConvexShape;  // Bullet's, opaque here
 
 namespace bubbledem {
 

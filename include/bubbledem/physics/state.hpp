@@ -22,7 +22,14 @@ struct FilmWorkspace {
   virtual ~FilmWorkspace() = default;
 };
 
+class GapQuery;  // physics/gap_query.hpp
+
 struct State {
+  State();
+  ~State();
+  State(State&&) noexcept;
+  State& operator=(State&&) noexcept;
+
   // The rigid body: Bullet's pose (centre of mass, body -> world), velocities in world axes.
   btTransform pose;
   btVector3 v_m_s, omega_rad_s;

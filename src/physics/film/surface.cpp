@@ -9,8 +9,8 @@
 #include <algorithm>
 
 #include "bubbledem/physics/model.hpp"
-#include "bubbledem/physics/squeeze_film.hpp"
-#include "bubbledem/physics/surface_forces.hpp"
+#include "physics/squeeze_film.hpp"
+#include "physics/surface_forces.hpp"
 #include "physics/film/paper.hpp"
 #include "physics/film/row_builder.hpp"
 #include "physics/forces.hpp"

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "bubbledem/study/records.hpp"
+#include "study/records.hpp"
 #include "study/paper/paper_table.hpp"
 
 namespace bubbledem::study::paper {

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "bubbledem/study/study.hpp"
-#include "bubbledem/study/study_tables.hpp"
+#include "study/study_tables.hpp"
 
 namespace bubbledem::study::paper {
 

@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "bubbledem/study/records.hpp"
+#include "study/records.hpp"
 #include "bubbledem/study/study.hpp"
 
 namespace bubbledem::study {

@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "bubbledem/geometry/mesh.hpp"
+#include "geometry/mesh.hpp"
 
 namespace bubbledem::geometry {
 

@@ -23,8 +23,8 @@
 #include <array>
 #include <vector>
 
-#include "bubbledem/physics/squeeze_film.hpp"
-#include "bubbledem/physics/surface_geometry.hpp"
+#include "physics/squeeze_film.hpp"
+#include "physics/surface_geometry.hpp"
 
 namespace bubbledem {
 

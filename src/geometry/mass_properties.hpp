@@ -2,7 +2,7 @@
 // Exact mass properties of a closed triangle mesh, per unit density.
 #include <Eigen/Core>
 
-#include "bubbledem/geometry/mesh.hpp"
+#include "geometry/mesh.hpp"
 
 namespace bubbledem::geometry {
 

@@ -1,6 +1,6 @@
 #pragma once
 // A convex hull moved to its principal frame and scaled to a volume-equivalent diameter.
-#include "bubbledem/geometry/mesh.hpp"
+#include "geometry/mesh.hpp"
 
 namespace bubbledem::geometry {
 

@@ -11,8 +11,8 @@
 
 #include "bubbledem/params.hpp"
 #include "bubbledem/physics/gap.hpp"
-#include "bubbledem/physics/sei.hpp"
-#include "bubbledem/physics/surface_geometry.hpp"
+#include "physics/sei.hpp"
+#include "physics/surface_geometry.hpp"
 
 namespace bubbledem {
 
