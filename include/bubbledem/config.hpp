@@ -61,8 +61,6 @@ void apply_experiment_table(Params& p, const toml::table& t, const std::string& 
 toml::table parse_setting_value(const std::string& text);
 // Applies "key=value" from --set (value in TOML syntax; bare words are strings).
 void apply_setting(Params& p, const std::string& assignment);
-// Cross-key checks that no single key can make (run after all settings are applied).
-void validate(const Params& p);
 
 // What a command line or a script gives for one run, applied over the defaults in this
 // order: the experiment file, the shortcuts (shape, theta_deg, x0_um, posture), the

@@ -158,6 +158,13 @@ struct Derived {
   double lubrication_factor = 1;
 };
 
+// Throws InputError unless p is a valid parameter set, with the key and its value in the key's
+// unit: every key's range (the config reader's own, src/model/registry.cpp, on the typed
+// value), then the checks across keys that no single key can make. compile() runs it first, so
+// a Params filled by hand is checked as a file is; the readers run it once all settings are
+// applied. The flow's checks need the physics (compile's make_flow, check_flow).
+void validate(const Params& p);
+
 // Fills in the chemistry from Table 2 where the contact angle is one of its rows; throws
 // InputError when the angle is another and the chemistry was not given.
 void resolve_chemistry(Params& p);

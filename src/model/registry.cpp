@@ -21,25 +21,29 @@ Key force_switch(Force f) {
   std::string name = std::string("forces.") + force_name(f);
   int i = static_cast<int>(f);
   Key k{name, "", "true | false", std::string("apply the ") + force_name(f) + " force",
-        nullptr, nullptr};
+        nullptr, nullptr, nullptr};
   k.read = [=](Params& p, const toml::node& n, const InputSource& where) {
     if (!n.is_boolean()) bad(where, name, "expected true or false");
     p.forces_on[i] = *n.value<bool>();
   };
   k.write = [=](const Params& p) { return nlohmann::json(p.forces_on[i]); };
+  k.check = [](const Params&, const InputSource&) {};  // a bool: nothing to check
   return k;
 }
 
 Key shape_key() {
   Key k{"shape.name", "", "\"sphere\" | shipped mesh name | mesh path",
         "the particle: the analytic sphere, a mesh in assets/meshes, or a mesh file", nullptr,
-        nullptr};
+        nullptr, nullptr};
   k.read = [](Params& p, const toml::node& n, const InputSource& where) {
     auto s = n.value<std::string>();
     if (!n.is_string() || !s || s->empty()) bad(where, "shape.name", "expected a non-empty string");
     p.shape = *s;
   };
   k.write = [](const Params& p) { return nlohmann::json(p.shape); };
+  k.check = [](const Params& p, const InputSource& where) {
+    if (p.shape.empty()) bad(where, "shape.name", "expected a non-empty string");
+  };
   return k;
 }
 
@@ -47,37 +51,47 @@ Key posture_key() {
   const std::string range = "[0, " + std::to_string(kPostureCount - 1) + "]";
   Key k{"release.posture", "", range,
         "index of the release orientation in the default posture set (ignored for the sphere)",
-        nullptr, nullptr};
-  k.read = [range](Params& p, const toml::node& n, const InputSource& where) {
+        nullptr, nullptr, nullptr};
+  auto in_range = [range](std::int64_t v, const InputSource& where) {
+    if (v < 0 || v >= kPostureCount)
+      bad(where, "release.posture", std::to_string(v) + " is outside the allowed range " + range);
+  };
+  k.read = [=](Params& p, const toml::node& n, const InputSource& where) {
     auto v = integer_value(n);
     if (!v) bad(where, "release.posture", "expected an integer in " + range);
-    if (*v < 0 || *v >= kPostureCount)
-      bad(where, "release.posture", std::to_string(*v) + " is outside the allowed range " + range);
+    in_range(*v, where);
     p.posture = static_cast<int>(*v);
   };
   k.write = [](const Params& p) { return nlohmann::json(p.posture); };
+  k.check = [=](const Params& p, const InputSource& where) { in_range(p.posture, where); };
   return k;
 }
 
 Key critical_thickness_key() {
-  Key k{"film.critical_thickness_nm", "nm", "\"schulze\" or (0, inf)",
+  Key k{"film.critical_thickness_nm", "nm", "\"schulze\" or " + kPositive.text(),
         "film rupture thickness h_crit: Schulze's correlation 23.3[1000(1-cos theta)]^0.16 nm, "
         "or a fixed thickness",
-        nullptr, nullptr};
-  k.read = [](Params& p, const toml::node& n, const InputSource& where) {
+        nullptr, nullptr, nullptr};
+  const std::string name = "film.critical_thickness_nm";
+  k.read = [=](Params& p, const toml::node& n, const InputSource& where) {
     if (n.is_string()) {
       if (n.value<std::string>() != "schulze")
-        bad(where, "film.critical_thickness_nm", "expected \"schulze\" or a thickness in nm");
+        bad(where, name, "expected \"schulze\" or a thickness in nm");
       p.critical_thickness_m = std::nullopt;
       return;
     }
-    double v = read_number(n, "film.critical_thickness_nm", where);
-    if (!(v > 0)) bad(where, "film.critical_thickness_nm", "must be > 0 nm");
+    double v = read_number(n, name, where);
+    if (!kPositive.contains(v)) bad(where, name, "must be > 0 nm");
     p.critical_thickness_m = v * 1e-9;
   };
   k.write = [](const Params& p) {
     return p.critical_thickness_m ? nlohmann::json(*p.critical_thickness_m * 1e9)
                                   : nlohmann::json("schulze");
+  };
+  k.check = [=](const Params& p, const InputSource& where) {  // empty: "schulze"
+    if (p.critical_thickness_m)
+      check_si(*p.critical_thickness_m, 1e-9, kPositive, name, where, "",
+               [](double v) { return fmt::format("must be > 0 nm, got {}", v); });
   };
   return k;
 }
@@ -85,9 +99,14 @@ Key critical_thickness_key() {
 // release.orientation_quat: "posture" (use release.posture) or [w, x, y, z], normalized.
 Key orientation_key() {
   const std::string name = "release.orientation_quat";
+  auto nonzero = [name](const std::array<double, 4>& q, const InputSource& where) {
+    double norm2 = 0;
+    for (double c : q) norm2 += c * c;
+    if (!(norm2 > 0)) bad(where, name, "the quaternion must be non-zero");
+  };
   Key k{name, "", "\"posture\" | [w, x, y, z] (non-zero)",
         "release orientation as a quaternion body -> world; overrides release.posture", nullptr,
-        nullptr};
+        nullptr, nullptr};
   k.read = [=](Params& p, const toml::node& n, const InputSource& where) {
     if (n.is_string() && n.value<std::string>() == "posture") {
       p.release_orientation_wxyz = std::nullopt;
@@ -96,17 +115,18 @@ Key orientation_key() {
     const toml::array* a = n.as_array();
     if (!a || a->size() != 4) bad(where, name, "expected \"posture\" or [w, x, y, z]");
     std::array<double, 4> q{};
-    double norm2 = 0;
-    for (size_t i = 0; i < 4; ++i) {
-      q[i] = read_number(*a->get(i), name, where);
-      norm2 += q[i] * q[i];
-    }
-    if (!(norm2 > 0)) bad(where, name, "the quaternion must be non-zero");
+    for (size_t i = 0; i < 4; ++i) q[i] = read_number(*a->get(i), name, where);
+    nonzero(q, where);
     p.release_orientation_wxyz = q;
   };
   k.write = [](const Params& p) {
     if (!p.release_orientation_wxyz) return nlohmann::json("posture");
     return nlohmann::json(*p.release_orientation_wxyz);
+  };
+  k.check = [=](const Params& p, const InputSource& where) {  // empty: "posture"
+    if (!p.release_orientation_wxyz) return;
+    for (double c : *p.release_orientation_wxyz) check_finite(c, name, where);
+    nonzero(*p.release_orientation_wxyz, where);
   };
   return k;
 }

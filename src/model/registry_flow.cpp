@@ -13,7 +13,10 @@ using namespace build_keys;
 Key number_or_word(std::string name, std::string unit, std::optional<double> Params::*field,
                    double scale, Range r, std::string word, std::string description) {
   const std::string allowed = "\"" + word + "\" or a number in " + r.text();
-  Key k{name, unit, allowed, std::move(description), nullptr, nullptr};
+  Key k{name, unit, allowed, std::move(description), nullptr, nullptr, nullptr};
+  auto outside = [=](double v) {
+    return fmt::format("value {} is outside the allowed range: expected {}", v, allowed);
+  };
   k.read = [=](Params& p, const toml::node& n, const InputSource& where) {
     if (n.is_string()) {
       const std::string s = *n.value<std::string>();
@@ -22,12 +25,14 @@ Key number_or_word(std::string name, std::string unit, std::optional<double> Par
       return;
     }
     double v = read_number(n, name, where, allowed);
-    if (!r.contains(v))
-      bad(where, name, fmt::format("value {} is outside the allowed range: expected {}", v, allowed));
+    if (!r.contains(v)) bad(where, name, outside(v));
     p.*field = v * scale;
   };
   k.write = [=](const Params& p) {
     return (p.*field) ? nlohmann::json(in_unit(*(p.*field), scale)) : nlohmann::json(word);
+  };
+  k.check = [=](const Params& p, const InputSource& where) {  // empty: `word`
+    if (p.*field) check_si(*(p.*field), scale, r, name, where, allowed, outside);
   };
   return k;
 }

@@ -16,6 +16,7 @@ Eigen::Quaterniond release_orientation(const Params& p, const Shape& shape) {
 }
 
 Model compile(const Params& params, const Shape& shape) {
+  validate(params);  // every key's range and the cross-key checks (params.hpp), as a file's
   Model m;
   m.params = params;
   resolve_chemistry(m.params);

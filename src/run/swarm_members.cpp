@@ -40,12 +40,12 @@ std::vector<Kind> particle_kinds(const Params& base, const SwarmSettings& s) {
   return out;
 }
 
+// compile validates the kind's parameters (its diameter against the bubble, ...).
 Model compile_kind(const Params& base, const Kind& k, std::shared_ptr<const Shape>& shape) {
   Params p = base;
   set_key(p, "shape.name", k.shape, {"[swarm]", 0, "swarm.shapes"});
   p.particle_diameter_m = k.diameter_m;
   p.particle_density_kg_m3 = k.density_kg_m3;
-  validate(p);
   shape = std::make_shared<const Shape>(resolve_shape(p.shape, k.diameter_m));
   return compile(p, *shape);
 }

@@ -39,8 +39,10 @@ struct Model {
   double circumscribed_radius_m() const { return shape->circumscribed_radius_m; }
 };
 
-// Validates p (throws InputError, e.g. a contact angle without its chemistry), resolves the
-// chemistry, derives the constants and builds the collision shape and the surface geometry.
+// Validates p (validate: every key's range and the cross-key checks), resolves the chemistry
+// (a contact angle without its chemistry is refused), derives the constants, builds the flow
+// (refused as check_flow refuses it) and the collision shape and the surface geometry. Throws
+// InputError naming the key.
 Model compile(const Params& p, const Shape& shape);
 
 // The release orientation: release.orientation_quat when given, identity for the sphere,
