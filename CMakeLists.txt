@@ -151,6 +151,9 @@ find_package(Python3 REQUIRED COMPONENTS Interpreter)
 add_test(NAME "layout: includes go down the layers; no file over 400 lines, no function over 60"
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_layers.py
                  ${CMAKE_CURRENT_SOURCE_DIR})
+add_test(NAME "layout: a private header included from another layer is refused (check_layers on a made-up tree)"
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tests/layout/test_check_layers.py
+                 ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_layers.py)
 # A real single-node Slurm (slurm-wlm, munge; root): the array job and the merge job that
 # `study --slurm-script` writes give one machine's files. Skipped (77) where it cannot run.
 add_test(NAME "study slurm: an array job of 3 shards, one requeued, and the merge job give one machine's files"

@@ -6,7 +6,9 @@ Each layer may include only itself and the layers below it:
 (render reads run directories and draws: above io and run; app, the command line, and
 python/, the Python module, are both on top and include neither the other). A header
 under include/bubbledem/ must include only public headers (bubbledem/...), so that a user of
-the library needs no src/ path. Also: no source file over 400 lines and no function over 60
+the library needs no src/ path. A private header, one under src/<layer>/ (or python/) included
+as "<layer>/x.hpp", is its layer's own: only that layer's files include it, the others reach
+the layer through its public headers (tests/ and tools/ are not scanned). Also: no source file over 400 lines and no function over 60
 (a function is counted from its first line at column 0 to its closing brace at column 0),
 apart from the tables listed in TABLES.
 
@@ -95,7 +97,11 @@ def main():
                     layer = layer_of_include(inc)
                     if layer is None:
                         continue
-                    if layer not in ORDER:
+                    private = not inc.startswith("bubbledem/")
+                    if private and layer in ORDER and layer != own:
+                        problems.append(f"{rel} ({own}) includes \"{inc}\", a private header of "
+                                        f"{layer}: include its public header (bubbledem/{layer}/...)")
+                    elif layer not in ORDER:
                         problems.append(f"{rel}: includes \"{inc}\" from an unknown layer")
                     elif ORDER.index(layer) > ORDER.index(own) or (own, layer) in SIBLINGS:
                         where = "a sibling layer" if (own, layer) in SIBLINGS else "a layer above"

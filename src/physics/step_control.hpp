@@ -8,7 +8,7 @@
 //  - explicit surface forces: dt <= 0.1 max(c_n / k, sqrt(m / k)), k = |dF/dh|, c_n the
 //    normal damping (their growth time, overdamped or inertial).
 // Stiff velocity-linear terms need no limit: they are implicit (force_model.hpp). The limits
-// are taken at the start velocity and checked at the end one (kRedoWhenOver).
+// are taken at the start velocity and checked at the end one (kRedoWhenOver, step.hpp).
 #include "bubbledem/params.hpp"
 #include "bubbledem/physics/force_model.hpp"
 
@@ -22,12 +22,8 @@ struct StepLimits {
 double adaptive_dt(const Params& p, const Derived& d, const ForceAssembly& a, bool attached,
                    const StepLimits& s);
 
-// A step is redone (adaptive mode) when its end velocity allows less than half of it: the
-// start velocity's limits miss what the step itself does (from rest under a large
-// numerics.max_dt_s, or under a huge force). Ordinary steps, whose velocity changes little,
-// are never redone.
-constexpr double kRedoWhenOver = 2;
-constexpr int kMaxRedos = 30;
+// The redo of a step its end velocity does not allow: kRedoWhenOver, kMaxRedos (step.hpp,
+// public: a swarm redoes its shared step by them too).
 
 // After the step, whatever the mode and bounds: a free particle's approach to the bubble in one
 // step, dt max(-v_n', 0), must stay within half the gap left before rupture (at least 1 % of

@@ -8,7 +8,7 @@
 #include <numbers>
 
 #include "bubbledem/geometry/projected_area.hpp"
-#include "physics/step_control.hpp"
+#include "bubbledem/physics/step.hpp"  // kMaxRedos
 #include "run/swarm_members.hpp"
 #include "run/swarm_pairs.hpp"
 #include "run/trajectory_run.hpp"

@@ -48,6 +48,13 @@ struct StepWork {
   PairTerms pair;
 };
 
+// A step is redone (adaptive mode) when its end velocity allows less than half of it: the
+// start velocity's limits miss what the step itself does (from rest under a large
+// numerics.max_dt_s, or under a huge force). Ordinary steps, whose velocity changes little,
+// are never redone; a step is redone at most kMaxRedos times.
+constexpr double kRedoWhenOver = 2;
+constexpr int kMaxRedos = 30;
+
 StepWork begin_step(const Model& m, State& s);                // forces, wanted step
 double floored_step_s(const Model& m, double wanted_s);        // at least numerics.min_dt_s
 void solve_step(const Model& m, State& s, StepWork& w, double dt_s);  // the new velocity
