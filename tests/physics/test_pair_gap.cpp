@@ -5,6 +5,7 @@
 // the centre to the box). Every configuration is also turned by a random global rotation.
 #include <catch2/catch.hpp>
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -28,6 +29,9 @@ btTransform pose(const Eigen::Quaterniond& q, const Eigen::Vector3d& x) {
 Model model(const std::string& name, double diameter_m) {
   Params p;
   p.particle_diameter_m = diameter_m;
+  // The pair's gap does not see the bubble; it is kept larger than the particle, as compile's
+  // validate requires (a 2 mm cube meets no 1 mm bubble).
+  p.bubble_radius_m = std::max(p.bubble_radius_m, 2 * diameter_m);
   return compile(p, resolve_shape(name, diameter_m));
 }
 
