@@ -8,6 +8,7 @@
 #include <numbers>
 
 #include "bubbledem/geometry/projected_area.hpp"
+#include "bubbledem/physics/step.hpp"
 #include "run/swarm_members.hpp"
 #include "run/swarm_pairs.hpp"
 #include "run/trajectory_run.hpp"

@@ -48,6 +48,13 @@ struct StepWork {
   PairTerms pair;
 };
 
+// A step is redone (adaptive mode) when its end velocity allows less than half of it: the
+// start velocity's limits miss what the step itself does (from rest under a large
+// numerics.max_dt_s, or under a huge force). Ordinary steps, whose velocity changes little,
+// are never redone; a step is redone at most kMaxRedos times.
+constexpr double kRedoWhenOver = 2;
+constexpr int kMaxRedos = 30;
+
 StepWork begin_step(const Model& m, State& s);                // forces, wanted step
 double floored_step_s(const Model& m, double wanted_s);        // at least numerics.min_dt_s
 void solve_step(const Model& m, State& s, StepWork& w, double dt_s);  // the new velocity
@@ -58,15 +65,12 @@ bool step_needs_redo(const Model& m, const State& s, double allowed_s);
 // SimulationError.
 void end_step(const Model& m, State& s, const StepWork& w);
 
-// At most this many redos of one step (adaptive mode, step_needs_redo).
-constexpr int kMaxStepRedos = 30;
-
 // Solves at dt; then, while smaller(dt) gives a smaller step (a redo), solves again at it, at
-// most kMaxStepRedos times. Returns the step solved last. step() and a swarm's step use it.
+// most kMaxRedos times. Returns the step solved last. step() and a swarm's step use it.
 template <class Solve, class Smaller>
 double solve_with_redos(double dt, Solve&& solve, Smaller&& smaller) {
   solve(dt);
-  for (int redo = 0; redo < kMaxStepRedos; ++redo) {
+  for (int redo = 0; redo < kMaxRedos; ++redo) {
     const double next = smaller(dt);
     if (!(next < dt)) break;
     dt = next;
