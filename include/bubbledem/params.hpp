@@ -2,13 +2,15 @@
 // Every setting of a simulation, in SI units. The external names (config keys) carry
 // their units and are defined, with defaults and ranges, in src/model/registry.cpp.
 #include <array>
+#include <iterator>
 #include <optional>
 #include <string>
 #include <numbers>
 
 namespace bubbledem {
 
-// The force laws of docs/model.md section 3, in its order; each can be switched off.
+// The force laws of docs/model.md section 3, in its order; each can be switched off. kForces
+// below is their table: every list of forces (config keys, CSV columns, defaults) comes from it.
 enum class Force {
   gravity,
   buoyancy,
@@ -22,8 +24,38 @@ enum class Force {
   pressure,
   count
 };
-constexpr int kForceCount = static_cast<int>(Force::count);
-const char* force_name(Force f);
+
+struct ForceInfo {
+  Force force;
+  const char* name;  // forces.<name> in a config; trajectory.csv's F_<name>_<unit>
+  bool on_by_default;
+  const char* unit;  // of its column (its normal component)
+};
+
+inline constexpr ForceInfo kForces[] = {
+    {Force::gravity, "gravity", true, "N"},
+    {Force::buoyancy, "buoyancy", true, "N"},
+    {Force::drag, "drag", true, "N"},
+    {Force::lubrication, "lubrication", true, "N"},
+    {Force::van_der_waals, "van_der_waals", true, "N"},
+    {Force::double_layer, "double_layer", true, "N"},
+    {Force::hydrophobic, "hydrophobic", true, "N"},
+    {Force::contact, "contact", true, "N"},
+    {Force::capillary, "capillary", true, "N"},
+    {Force::pressure, "pressure", true, "N"},
+};
+constexpr int kForceCount = static_cast<int>(std::size(kForces));
+static_assert(kForceCount == static_cast<int>(Force::count), "kForces: one row per Force");
+static_assert([] {
+  for (int i = 0; i < kForceCount; ++i)
+    if (kForces[i].force != static_cast<Force>(i)) return false;
+  return true;
+}(), "kForces: in the order of Force");
+
+constexpr const ForceInfo& force_info(Force f) { return kForces[static_cast<int>(f)]; }
+constexpr const char* force_name(Force f) { return force_info(f).name; }
+// Its trajectory.csv column: "F_gravity_N".
+std::string force_column(Force f);
 
 // The size of the default posture set (geometry/postures.hpp): release.posture is 0..11.
 constexpr int kPostureCount = 12;
@@ -42,6 +74,13 @@ enum class TpclModel { instant, kinetic };
 enum class FlowModel { quiescent, stokes, hadamard, potential, computed };
 // bubble.surface: no slip ("immobile", the default) or zero shear stress ("mobile", clean).
 enum class BubbleSurface { immobile, mobile };
+
+// kForces' defaults, as Params::forces_on.
+constexpr std::array<bool, kForceCount> default_forces_on() {
+  std::array<bool, kForceCount> on{};
+  for (int i = 0; i < kForceCount; ++i) on[i] = kForces[i].on_by_default;
+  return on;
+}
 
 // Defaults are written as (value in the key's unit) * (unit in SI), exactly as a key is read,
 // so that a run's written experiment.toml repeats it bit for bit.
@@ -138,8 +177,7 @@ struct Params {
   double critical_scan_step_m = 10 * 1e-6;
   double collision_angle_tolerance_deg = 0.01;  // simulate --collision-angle-deg
 
-  std::array<bool, kForceCount> forces_on{true, true, true, true, true,
-                                          true, true, true, true, true};
+  std::array<bool, kForceCount> forces_on = default_forces_on();
   bool on(Force f) const { return forces_on[static_cast<int>(f)]; }
 };
 

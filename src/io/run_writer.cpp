@@ -50,9 +50,8 @@ std::vector<TrajectoryColumn> trajectory_columns(const TrajectoryResult& r) {
   c.push_back({"attached", Kind::boolean, {}, {}});
   c.push_back({"event", Kind::text, {}, {}});
   const Params& p = r.params;
-  for (int i = 0; i < kForceCount; ++i)
-    if (p.forces_on[i])
-      c.push_back({std::string("F_") + force_name(static_cast<Force>(i)) + "_N", Kind::real, {}, {}});
+  for (const ForceInfo& f : kForces)
+    if (p.on(f.force)) c.push_back({force_column(f.force), Kind::real, {}, {}});
   for (auto& col : c) {
     if (col.kind == Kind::text) col.labels.reserve(r.samples.size());
     else col.values.reserve(r.samples.size());
@@ -64,8 +63,8 @@ std::vector<TrajectoryColumn> trajectory_columns(const TrajectoryResult& r) {
                      s.h_m, s.alpha_rad * kRadToDeg, double(s.stage), s.attached ? 1.0 : 0.0})
       c[k++].values.push_back(v);
     c[k++].labels.push_back(event_label(r, s.t_s));
-    for (int i = 0; i < kForceCount; ++i)
-      if (p.forces_on[i]) c[k++].values.push_back(s.normal_N[i]);
+    for (const ForceInfo& f : kForces)
+      if (p.on(f.force)) c[k++].values.push_back(s.normal_N[static_cast<int>(f.force)]);
   }
   return c;
 }

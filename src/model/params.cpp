@@ -9,11 +9,8 @@
 
 namespace bubbledem {
 
-const char* force_name(Force f) {
-  static const char* names[] = {"gravity",       "buoyancy",     "drag",        "lubrication",
-                                "van_der_waals", "double_layer", "hydrophobic", "contact",
-                                "capillary",     "pressure"};
-  return names[static_cast<int>(f)];
+std::string force_column(Force f) {
+  return std::string("F_") + force_info(f).name + "_" + force_info(f).unit;
 }
 
 namespace {
