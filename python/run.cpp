@@ -35,7 +35,7 @@ std::string describe(const Run& run) {
   std::snprintf(buf, sizeof buf, "<bubbledem.Run %s, theta %.1f deg, x0 %.2f um: %s (%s), %zu samples>",
                 r.shape_name.c_str(), r.params.contact_angle_rad * 180 / std::numbers::pi,
                 r.params.x0_m * 1e6, r.captured ? "captured" : "not captured",
-                r.end_reason.c_str(), r.samples.size());
+                end_reason_name(r.end_reason), r.samples.size());
   return buf;
 }
 

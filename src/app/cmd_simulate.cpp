@@ -34,7 +34,7 @@ void print_summary(const TrajectoryResult& r, const std::string& out) {
   };
   std::printf("shape %s, theta %.1f deg, x0 %.2f um: %s (%s)\n", r.shape_name.c_str(),
               r.params.contact_angle_rad * 180 / std::numbers::pi, r.params.x0_m * 1e6,
-              r.captured ? "captured" : "not captured", r.end_reason.c_str());
+              r.captured ? "captured" : "not captured", end_reason_name(r.end_reason));
   std::printf("  terminal velocity   %.3f mm/s\n", r.terminal_velocity_m_s * 1e3);
   if (auto phi = r.collision_angle_deg())
     std::printf("  collision angle     %.3f deg at %.3f mm/s\n", *phi, r.events.C->speed() * 1e3);
@@ -102,7 +102,7 @@ void register_simulate_command(CLI::App& app) {
     io::write_run(r, opts->out);
     print_summary(r, opts->out);
     write_vtk(r, shape, opts->out, *vtk);
-    if (r.end_reason == "numerical")  // its files hold the run up to the last good state
+    if (r.end_reason == EndReason::numerical)  // its files hold the run up to the last good state
       throw SimulationError(r.error + " (" + opts->out + "/summary.json has the last good state)");
   });
 }

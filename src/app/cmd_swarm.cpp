@@ -36,7 +36,7 @@ SwarmProgressFn progress_log(int count) {
 
 int numerical_failures(const SwarmResult& r) {
   int n = 0;
-  for (const auto& p : r.particles) n += p.result.end_reason == "numerical";
+  for (const auto& p : r.particles) n += p.result.end_reason == EndReason::numerical;
   return n;
 }
 

@@ -81,7 +81,7 @@ nlohmann::json trajectory_summary(const TrajectoryResult& r) {
   nlohmann::json j;
   j["shape"] = r.shape_name;
   j["captured"] = r.captured;
-  j["end_reason"] = r.end_reason;
+  j["end_reason"] = end_reason_name(r.end_reason);
   if (!r.error.empty()) j["error"] = r.error;
   j["collision_angle_deg"] = opt(r.collision_angle_deg());
   j["speed_at_collision_mm_s"] = event_speed(e.C);

@@ -99,7 +99,7 @@ nlohmann::json ray_json(const MapRay& r) {
                    {"x_um", q.offset_m * std::cos(r.azimuth_rad) * 1e6},
                    {"y_um", q.offset_m * std::sin(r.azimuth_rad) * 1e6},
                    {"captured", q.captured},
-                   {"end_reason", q.end_reason},
+                   {"end_reason", end_reason_name(q.end_reason)},
                    {"collision_angle_deg", opt(q.angle_deg)},
                    {"induction_time_ms", opt(q.induction_time_s, 1e3)}});
   for (const auto& t : r.transitions)

@@ -30,8 +30,9 @@ LineScan uniform(OutcomeGrid& g) {
       "critical offset: the outcomes at the ends of the bracket x0 = [0, {:.2f}] um do not "
       "differ as they must (captured at 0, not captured at R_b + R_circ): {} at 0 um (run "
       "ended: {}), {} at {:.2f} um (run ended: {})",
-      g.x(k_max) * 1e6, at_zero ? "captured" : "not captured", g.run(0).end_reason,
-      at_max ? "captured" : "not captured", g.x(k_max) * 1e6, g.run(k_max).end_reason));
+      g.x(k_max) * 1e6, at_zero ? "captured" : "not captured",
+      end_reason_name(g.run(0).end_reason), at_max ? "captured" : "not captured",
+      g.x(k_max) * 1e6, end_reason_name(g.run(k_max).end_reason)));
 }
 
 // critical.scan_step_um = 0: the starting bracket, the whole range or around the guess,

@@ -28,13 +28,14 @@ struct Searcher {
     RunSpec spec = run_spec_at(x_m, 0, StopAt::rupture, collision_gap_m(m));
     TrajectoryResult r = run_trajectory(m, spec);
     ++out.trajectories;
-    if (r.end_reason == "numerical")  // an undecided run would bias the bisection
+    if (r.end_reason == EndReason::numerical)  // an undecided run would bias the bisection
       throw SimulationError(fmt::format("efficiency: the run released at x0 = {:g} um failed: {}",
                                         x_m * 1e6, r.error));
     // Held on the film (e.g. by the double layer's repulsion at the stagnation point) until
     // the time or step limit: it did not collide.
-    if (r.end_reason == "time_limit" || r.end_reason == "step_limit") ++out.undecided;
-    return r.end_reason == "collided" || r.end_reason == "D";
+    if (r.end_reason == EndReason::time_limit || r.end_reason == EndReason::step_limit)
+      ++out.undecided;
+    return r.end_reason == EndReason::collided || r.end_reason == EndReason::rupture;
   }
   // Runs to film rupture: captured? Also counts whether it came within the collision gap.
   bool captured(double x_m, int i, int n) {
@@ -42,7 +43,7 @@ struct Searcher {
     RunSpec spec = run_spec_at(x_m, 0, StopAt::rupture);
     TrajectoryResult r = run_trajectory(m, spec);
     ++out.trajectories;
-    if (r.end_reason == "numerical") ++out.numerical;
+    if (r.end_reason == EndReason::numerical) ++out.numerical;
     double h_min = r.samples.empty() ? INFINITY : r.samples.front().h_m;
     for (const auto& s : r.samples) h_min = std::min(h_min, s.h_m);
     if (r.captured || h_min <= collision_gap_m(m)) ++out.samples_collided;

@@ -19,7 +19,7 @@ TrajectoryResult OutcomeGrid::simulate(long k, StopAt to) {
   // At azimuth 0 exactly x(k) and 0, so the +x line is the one docs/model.md section 6
   // searches.
   TrajectoryResult r = run_trajectory(m_, run_spec_at(x(k) * cos_, x(k) * sin_, to), nullptr, &start_);
-  if (r.end_reason == "numerical")  // a search cannot classify it: the search fails
+  if (r.end_reason == EndReason::numerical)  // a search cannot classify it: the search fails
     throw SimulationError(fmt::format("the trajectory from x0 = {:g} um, azimuth {:g} rad: {}",
                                       x(k) * 1e6, std::atan2(sin_, cos_), r.error));
   steps_ += r.steps - start_.steps;

@@ -15,7 +15,7 @@ namespace bubbledem {
 struct GridRun {
   bool captured = false;
   bool reached = false;                    // event B: the bubble acted at all
-  std::string end_reason;                  // "passed", "D", "E", "time_limit", ...
+  EndReason end_reason{};
   std::optional<double> angle_deg;         // the collision angle (at C)
   std::optional<double> induction_time_s;  // when the runs go on to E
   long steps = 0;                          // beyond the shared prefix

@@ -28,8 +28,9 @@ struct Particle {
   double residual_force_N = 0;  // m |v' - v| / dt over the last step
 };
 
-bool leaves_the_swarm(const std::string& reason) {
-  return reason == "passed" || reason == "rose" || reason == "numerical";
+bool leaves_the_swarm(EndReason reason) {
+  return reason == EndReason::passed || reason == EndReason::rose ||
+         reason == EndReason::numerical;
 }
 
 class Swarm {

@@ -31,25 +31,25 @@ Sample sample_of(const State& st) {
 }
 
 // docs/model.md section 5, "end"; plus the early stops of run.stop_at.
-std::optional<std::string> end_reason(const Model& m, StopAt stop_at,
-                                      const std::optional<double>& collision_gap_m,
-                                      const State& st, const StageDetector& det) {
+std::optional<EndReason> end_reason(const Model& m, StopAt stop_at,
+                                    const std::optional<double>& collision_gap_m, const State& st,
+                                    const StageDetector& det) {
   const Params& p = m.params;
   ParticleState s = st.particle();
-  if (collision_gap_m && st.gap.h_m <= *collision_gap_m) return "collided";
+  if (collision_gap_m && st.gap.h_m <= *collision_gap_m) return EndReason::collided;
   if (st.film.attached) {
-    if (stop_at == StopAt::rupture) return "D";
-    if (stop_at == StopAt::stable_tpcl && det.events().E) return "E";
+    if (stop_at == StopAt::rupture) return EndReason::rupture;
+    if (stop_at == StopAt::stable_tpcl && det.events().E) return EndReason::stable_tpcl;
     bool at_rest = s.v.norm() < p.rest_speed_m_s &&
                    s.omega.norm() * m.circumscribed_radius_m() < p.rest_speed_m_s;
-    if (at_rest && det.events().E) return "rest";
+    if (at_rest && det.events().E) return EndReason::rest;
   } else if (s.x.z() < -(p.bubble_radius_m + 2 * m.derived.R)) {
-    return "passed";
+    return EndReason::passed;
   } else if (s.x.z() > p.release_height_bubble_radii * p.bubble_radius_m + 2 * m.derived.R) {
-    return "rose";  // lighter than the liquid: it never reaches the bubble
+    return EndReason::rose;  // lighter than the liquid: it never reaches the bubble
   }
-  if (st.t_s >= p.max_time_s) return "time_limit";
-  if (st.steps >= p.max_steps) return "step_limit";
+  if (st.t_s >= p.max_time_s) return EndReason::time_limit;
+  if (st.steps >= p.max_steps) return EndReason::step_limit;
   return std::nullopt;
 }
 
@@ -155,10 +155,10 @@ void TrajectoryRun::fail(const SimulationError& e) {
   det_.finish(last_good_);
   r_.error = fmt::format("after step {} (t = {:g} s, the last good state): {}", st_.steps,
                          last_good_.t_s, e.what());
-  reason_ = "numerical";
+  reason_ = EndReason::numerical;
 }
 
-const std::optional<std::string>& TrajectoryRun::observe(const ProgressFn& progress) {
+const std::optional<EndReason>& TrajectoryRun::observe(const ProgressFn& progress) {
   Sample s = sample_of(st_);
   last_good_ = s;
   det_.observe(s, st_.alpha_rate_rad_s, st_.ruptured_this_step);
@@ -174,7 +174,7 @@ const std::optional<std::string>& TrajectoryRun::observe(const ProgressFn& progr
 
 TrajectoryResult TrajectoryRun::finish() {
   if (!reason_) throw std::logic_error("TrajectoryRun::finish before an end reason");
-  if (*reason_ != "numerical") det_.finish(last_good_);
+  if (*reason_ != EndReason::numerical) det_.finish(last_good_);
   r_.events = det_.events();
   r_.end_reason = *reason_;
   r_.captured = st_.film.attached;

@@ -23,10 +23,10 @@ class TrajectoryRun {
   const State& state() const { return st_; }
   // After each step: the sample to the observers, then the end rule (re-evaluated every step:
   // a swarm's particle at rest can be set moving again).
-  const std::optional<std::string>& observe(const ProgressFn& progress = nullptr);
-  // A step that threw: the run ends "numerical" at the last good state.
+  const std::optional<EndReason>& observe(const ProgressFn& progress = nullptr);
+  // A step that threw: the run ends numerical at the last good state.
   void fail(const SimulationError& e);
-  const std::optional<std::string>& reason() const { return reason_; }
+  const std::optional<EndReason>& reason() const { return reason_; }
   const StageDetector& detector() const { return det_; }
   // The result, once there is an end reason (consumes the run).
   TrajectoryResult finish();
@@ -40,7 +40,7 @@ class TrajectoryRun {
   State st_;
   Sample last_good_;
   double next_sample_ = 0, next_progress_ = 0.05;
-  std::optional<std::string> reason_;
+  std::optional<EndReason> reason_;
 };
 
 }  // namespace bubbledem

@@ -217,7 +217,7 @@ json to_json(const CollisionRecord& r) {
   j["x0_um"] = r.x0_um;
   j["collision_angle_deg"] = nullable(r.collision_angle_deg);
   j["captured"] = r.captured;
-  j["end_reason"] = r.end_reason;
+  j["end_reason"] = end_reason_name(r.end_reason);
   j["induction_time_ms"] = nullable(r.induction_time_ms);
   j["max_speed_after_C_mm_s"] = r.max_speed_after_C_mm_s;
   j["max_speed_polar_angle_deg"] = r.max_speed_polar_angle_deg;
@@ -261,7 +261,9 @@ CollisionRecord collision_record_from_json(const json& j) {
   r.x0_um = f.number("x0_um");
   r.collision_angle_deg = f.nullable_number("collision_angle_deg");
   r.captured = f.boolean("captured");
-  r.end_reason = f.text("end_reason");
+  std::vector<std::string> reasons;
+  for (const auto& e : kEndReasons) reasons.push_back(e.name);
+  r.end_reason = kEndReasons[f.choice("end_reason", reasons)].reason;
   r.induction_time_ms = f.nullable_number("induction_time_ms");
   r.max_speed_after_C_mm_s = f.number("max_speed_after_C_mm_s");
   r.max_speed_polar_angle_deg = f.number("max_speed_polar_angle_deg");

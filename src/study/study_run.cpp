@@ -31,7 +31,7 @@ nlohmann::json run_collision(const Study& s, size_t k, const std::string& out) {
   TrajectoryResult r = run_trajectory(m, spec, nullptr, &start);
   r.wall_time_s = 0;  // output files must not depend on timing
   io::write_run(r, out + "/" + collision_dir(run));  // with its last good state, if it failed
-  if (r.end_reason == "numerical") throw SimulationError(r.error);
+  if (r.end_reason == EndReason::numerical) throw SimulationError(r.error);
   return to_json(collision_record(f, r));
 }
 

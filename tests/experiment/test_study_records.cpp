@@ -161,6 +161,9 @@ TEST_CASE("study records: a malformed collision-run record is refused, naming th
           "expected 5 values, got 4");
   refused([](json& j) { j["captured"] = "yes"; }, "captured", "expected true or false, got string");
   refused([](json& j) { j.erase("end_reason"); }, "end_reason", "missing");
+  refused([](json& j) { j["end_reason"] = "stopped"; }, "end_reason",
+          "'stopped' is not one of rest, passed, rose, time_limit, step_limit, E, D, numerical, "
+          "collided");
   refused([](json& j) { j["speed_extrema_D_to_E_mm_s"] = json::array({json(1.0), json("x")}); },
           "speed_extrema_D_to_E_mm_s[1]", "expected a number, got string");
 }

@@ -72,7 +72,7 @@ TEST_CASE("a sphere at theta = 55.4 deg: captured through stages 1-5 at 200 um, 
   Shape sphere = make_sphere(100e-6);
   TrajectoryResult near = run_trajectory(params_with({"release.x0_um=200"}), sphere);
   CHECK(near.captured);
-  CHECK(near.end_reason == "rest");
+  CHECK(near.end_reason == EndReason::rest);
   REQUIRE(near.events.B);
   REQUIRE(near.events.C);
   REQUIRE(near.events.D);
@@ -93,7 +93,7 @@ TEST_CASE("a sphere at theta = 55.4 deg: captured through stages 1-5 at 200 um, 
 
   TrajectoryResult far = run_trajectory(params_with({"release.x0_um=500"}), sphere);
   CHECK_FALSE(far.captured);
-  CHECK(far.end_reason == "passed");
+  CHECK(far.end_reason == EndReason::passed);
   CHECK_FALSE(far.events.D);
   REQUIRE(far.events.C);
   CHECK(far.events.C->x.z() >= 0);  // C lies before the first crossing of the equator
@@ -141,7 +141,7 @@ TEST_CASE("a polyhedron attaching on an edge or vertex rotates after D and comes
   double turned = 2 * std::acos(std::min(1.0, std::abs(D.q.dot(r.events.E->q))));
   CHECK(turned > 5 * std::numbers::pi / 180);
   CHECK(r.captured);
-  CHECK(r.end_reason == "rest");
+  CHECK(r.end_reason == EndReason::rest);
   CHECK(r.samples.back().omega.norm() * shape.circumscribed_radius_m < 1e-6);
 }
 

@@ -105,7 +105,7 @@ SwarmResult small_swarm() {
     t.samples.push_back(sample(ends[id], 1.2e-3, id == 0));
     t.events.end = t.samples.back();
     t.captured = id == 0;
-    t.end_reason = id == 1 ? "passed" : "time_limit";
+    t.end_reason = id == 1 ? EndReason::passed : EndReason::time_limit;
     t.steps = 100 + id;
     r.particles.push_back(p);
   }

@@ -81,8 +81,8 @@ TEST_CASE("a cube landing on a vertex ruptures its film before the same cube lan
                        << " (" << face.wall_time_s << " s)");
   if (face.events.D) CHECK(drain_vertex < face.events.D->t_s - face.events.B->t_s);
   CHECK(vertex.events.D->t_s < (face.events.D ? face.events.D->t_s : face.events.end->t_s));
-  INFO("face end: " << face.end_reason);
-  WARN("face end " << face.end_reason << "; B to D: vertex " << drain_vertex << " s; face "
+  INFO("face end: " << end_reason_name(face.end_reason));
+  WARN("face end " << end_reason_name(face.end_reason) << "; B to D: vertex " << drain_vertex << " s; face "
                          << (face.events.D ? face.events.D->t_s - face.events.B->t_s : -1) << " s");
 }
 

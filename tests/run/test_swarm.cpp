@@ -39,7 +39,7 @@ void check_alone_is_simulate(Params p, const std::string& shape_name) {
   const SwarmResult r = run_swarm(p, s);
   REQUIRE(r.particles.size() == 1);
   const TrajectoryResult& got = r.particles[0].result;
-  INFO(shape_name << ": " << ref.end_reason << " after " << ref.steps << " steps");
+  INFO(shape_name << ": " << end_reason_name(ref.end_reason) << " after " << ref.steps << " steps");
   CHECK(got.steps == ref.steps);
   CHECK(io::trajectory_csv(got) == io::trajectory_csv(ref));
   CHECK(without_wall_time(io::trajectory_summary(got)) == without_wall_time(io::trajectory_summary(ref)));
@@ -213,10 +213,10 @@ TEST_CASE("a pile on the bubble's lower hemisphere comes to static equilibrium",
   CHECK(r.max_overlap_fraction < 1e-3);
   for (const SwarmParticle& q : r.particles) {
     const Sample& end = q.result.samples.back();
-    INFO("particle " << q.id << ": " << q.result.end_reason << " at t = " << end.t_s
+    INFO("particle " << q.id << ": " << end_reason_name(q.result.end_reason) << " at t = " << end.t_s
                      << " s, z = " << end.x.z() << " m, residual " << q.residual_force_N / weight
                      << " of its weight");
-    CHECK(q.result.end_reason == "rest");
+    CHECK(q.result.end_reason == EndReason::rest);
     CHECK(q.result.captured);
     CHECK(end.x.z() < -0.9 * p.bubble_radius_m);  // at the bottom
     CHECK(q.residual_force_N < 1e-6 * weight);

@@ -30,7 +30,7 @@ struct SwarmParticle {
   Shape shape;                   // at the particle's diameter (for VTK and rendering)
   // Its run as `simulate` would report it (samples at output.sample_interval_s and its events;
   // end_reason, captured, ...). A particle still moving when the swarm ends has end_reason
-  // "time_limit" or "step_limit".
+  // time_limit or step_limit.
   TrajectoryResult result;
   int detachments = 0;
   // |m (v' - v) / dt| of its last step: the resultant of every force on it (0 in equilibrium).

@@ -3,8 +3,10 @@
 // times (docs/model.md section 5) and the outcome. Plain data: run/ produces it, io/ writes it.
 #include <Eigen/Geometry>
 #include <array>
+#include <iterator>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "bubbledem/params.hpp"
@@ -27,6 +29,56 @@ struct Events {
   std::optional<Sample> B, C, D, E, end;
 };
 
+// How a run ended: docs/model.md section 5, "end", and the early stops of run.stop_at and of a
+// collision gap. kEndReasons gives each its text, the one summary.json, journals, tables and
+// Python show.
+enum class EndReason {
+  rest,         // attached, at rest, after E
+  passed,       // below the bubble, not attached
+  rose,         // above the release height: lighter than the liquid
+  time_limit,   // run.max_time_s
+  step_limit,   // run.max_steps
+  stable_tpcl,  // run.stop_at = "E": attached, E reached
+  rupture,      // run.stop_at = "D": the film ruptured
+  numerical,    // a step failed (TrajectoryResult::error says how)
+  collided,     // within RunSpec::collision_gap_m
+  count
+};
+
+struct EndReasonInfo {
+  EndReason reason;
+  const char* name;
+};
+
+inline constexpr EndReasonInfo kEndReasons[] = {
+    {EndReason::rest, "rest"},
+    {EndReason::passed, "passed"},
+    {EndReason::rose, "rose"},
+    {EndReason::time_limit, "time_limit"},
+    {EndReason::step_limit, "step_limit"},
+    {EndReason::stable_tpcl, "E"},
+    {EndReason::rupture, "D"},
+    {EndReason::numerical, "numerical"},
+    {EndReason::collided, "collided"},
+};
+static_assert(std::size(kEndReasons) == static_cast<size_t>(EndReason::count),
+              "kEndReasons: one row per EndReason");
+static_assert([] {
+  for (size_t i = 0; i < std::size(kEndReasons); ++i)
+    if (kEndReasons[i].reason != static_cast<EndReason>(i)) return false;
+  return true;
+}(), "kEndReasons: in the order of EndReason");
+
+constexpr const char* end_reason_name(EndReason r) {
+  return kEndReasons[static_cast<size_t>(r)].name;
+}
+// The reason whose name is `name` (as a journal gives it back); empty for another text.
+constexpr std::optional<EndReason> end_reason_named(std::string_view name) {
+  for (const auto& e : kEndReasons)
+    if (name == e.name) return e.reason;
+  return std::nullopt;
+}
+
 struct TrajectoryResult {
   Params params;  // fully resolved (chemistry filled in)
   std::string shape_name;
@@ -34,9 +86,8 @@ struct TrajectoryResult {
   std::vector<Sample> samples;  // decimated, plus one row at every event, in time order
   Events events;
   bool captured = false;
-  // "rest" | "passed" | "rose" | "time_limit" | "step_limit" | "E" | "D" | "numerical"
-  std::string end_reason;
-  std::string error;  // end_reason "numerical": what failed, at which step and time
+  EndReason end_reason{};  // set when the run ends
+  std::string error;       // end_reason numerical: what failed, at which step and time
   double terminal_velocity_m_s = 0;  // the largest speed before B
   double max_speed_m_s = 0;          // the largest speed over the whole run
   long steps = 0;

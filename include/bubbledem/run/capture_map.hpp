@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "bubbledem/params.hpp"
+#include "bubbledem/physics/trajectory_result.hpp"
 #include "bubbledem/shape.hpp"
 
 namespace bubbledem {
@@ -17,7 +18,7 @@ namespace bubbledem {
 struct MapPoint {
   double offset_m = 0;  // distance from the bubble's axis along the ray
   bool captured = false;
-  std::string end_reason;
+  EndReason end_reason{};
   std::optional<double> angle_deg;         // the collision angle
   std::optional<double> induction_time_s;  // t_E - t_C (captured runs that reached E)
 };

@@ -63,7 +63,7 @@ struct CollisionRecord {
   double x0_um = 0;
   std::optional<double> collision_angle_deg;
   bool captured = false;
-  std::string end_reason;
+  EndReason end_reason{};  // JSON: its name (end_reason_name)
   std::optional<double> induction_time_ms;
   double max_speed_after_C_mm_s = 0;
   double max_speed_polar_angle_deg = 0;  // of the centre, where the speed after C is largest

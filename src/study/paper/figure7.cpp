@@ -40,7 +40,7 @@ std::string figure7_run(const Figure7& f, const CollisionRecord& r, bool with_se
   std::string text = fmt::format(
       "### {} at θ = 55.4°, φ = {}°\n\nx₀ = {:.3f} µm ({} trajectories to find it): {} ({}).\n\n",
       f.shape, f.phi_deg, r.x0_um, r.trajectories, r.captured ? "captured" : "not captured",
-      r.end_reason);
+      end_reason_name(r.end_reason));
   text += t.text;
   text += fmt::format("\nOur largest speed after C is at a polar angle of {:.1f}° (the paper: near "
                       "the equator). Stage durations (ms), stages 1–5: ",
