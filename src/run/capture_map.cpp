@@ -9,6 +9,7 @@
 #include "bubbledem/config.hpp"
 #include "bubbledem/error.hpp"
 #include "bubbledem/base/task_pool.hpp"
+#include "bubbledem/run/critical.hpp"
 #include "run/line_scan.hpp"
 #include "run/outcome_grid.hpp"
 
@@ -105,7 +106,7 @@ nlohmann::json ray_json(const MapRay& r) {
   for (const auto& t : r.transitions)
     ts.push_back({{"offset_um", t.offset_m * 1e6},
                   {"bracket_um", {t.bracket_lo_m * 1e6, t.bracket_hi_m * 1e6}},
-                  {"capture", t.capture_ends ? "ends" : "begins"}});
+                  {"capture", capture_name(t.capture_ends)}});
   return {{"azimuth_deg", r.azimuth_rad * 180 / std::numbers::pi},
           {"area_fraction", r.area_fraction},
           {"outermost_captured_um", opt(r.outermost_captured_m, 1e6)},

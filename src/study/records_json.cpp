@@ -5,6 +5,7 @@
 #include <climits>
 #include <tuple>
 #include <utility>
+#include <variant>
 
 #include "bubbledem/error.hpp"
 #include "bubbledem/study/records.hpp"
@@ -14,40 +15,114 @@ namespace {
 
 using nlohmann::json;
 
-json nullable(const std::optional<double>& v) { return v ? json(*v) : json(nullptr); }
-json nullable(const std::optional<bool>& v) { return v ? json(*v) : json(nullptr); }
+struct OutcomeInfo {
+  CriticalOutcome outcome;
+  const char* name;
+};
 
-constexpr std::pair<CriticalOutcome, const char*> kOutcomes[] = {
+constexpr OutcomeInfo kOutcomes[] = {
     {CriticalOutcome::bracketed, "bracketed"},
     {CriticalOutcome::never_captured, "never_captured"},
     {CriticalOutcome::always_captured, "always_captured"}};
 
+
+// A record's fields that are one JSON value each: the key and the member. The writer (put)
+// and the reader (take) both go through these tables; the member's type gives the JSON's
+// (as_json, read): a number, null for an empty optional, an integer, true/false, a name.
+template <class R>
+struct Field {
+  const char* key;
+  std::variant<double R::*, std::optional<double> R::*, int R::*, long R::*, bool R::*,
+               std::optional<bool> R::*, CriticalOutcome R::*, EndReason R::*,
+               std::vector<double> R::*, std::array<std::optional<double>, 5> R::*>
+      member;
+};
+
+constexpr Field<EventRecord> kEventFields[] = {
+    {"terminal_velocity_mm_s", &EventRecord::terminal_velocity_mm_s},
+    {"speed_at_collision_mm_s", &EventRecord::speed_at_collision_mm_s},
+    {"speed_at_D_mm_s", &EventRecord::speed_at_D_mm_s},
+    {"speed_at_E_mm_s", &EventRecord::speed_at_E_mm_s},
+    {"t_B_ms", &EventRecord::t_B_ms},
+    {"t_C_ms", &EventRecord::t_C_ms},
+    {"t_D_ms", &EventRecord::t_D_ms},
+    {"t_E_ms", &EventRecord::t_E_ms},
+    {"stages_seen", &EventRecord::stages_seen},
+    {"rotation_D_to_E_deg", &EventRecord::rotation_D_to_E_deg}};
+
+// With the events' fields; besides: bracket_um [lo, hi], transitions and transitions_um.
+constexpr Field<CaseRecord> kCaseFields[] = {
+    {"outcome", &CaseRecord::outcome},
+    {"critical_offset_um", &CaseRecord::critical_offset_um},
+    {"critical_angle_deg", &CaseRecord::critical_angle_deg},
+    {"capture_probability", &CaseRecord::capture_probability},
+    {"capture_probability_outer", &CaseRecord::capture_probability_outer},
+    {"critical_induction_time_ms", &CaseRecord::critical_induction_time_ms},
+    {"verrelli_induction_time_ms", &CaseRecord::verrelli_induction_time_ms},
+    {"monotonic", &CaseRecord::monotonic},
+    {"scan_step_um", &CaseRecord::scan_step_um},
+    {"trajectories", &CaseRecord::trajectories},
+    {"steps", &CaseRecord::steps}};
+
+// With the events' fields.
+constexpr Field<CollisionRecord> kCollisionFields[] = {
+    {"x0_um", &CollisionRecord::x0_um},
+    {"collision_angle_deg", &CollisionRecord::collision_angle_deg},
+    {"captured", &CollisionRecord::captured},
+    {"end_reason", &CollisionRecord::end_reason},
+    {"induction_time_ms", &CollisionRecord::induction_time_ms},
+    {"max_speed_after_C_mm_s", &CollisionRecord::max_speed_after_C_mm_s},
+    {"max_speed_polar_angle_deg", &CollisionRecord::max_speed_polar_angle_deg},
+    {"speed_extrema_D_to_E_mm_s", &CollisionRecord::speed_extrema_D_to_E_mm_s},
+    {"stage_durations_ms", &CollisionRecord::stage_durations_ms},
+    {"trajectories", &CollisionRecord::trajectories},
+    {"steps", &CollisionRecord::steps}};
+
+// Besides: bracket_um [lo, hi] and capture "ends" | "begins".
+constexpr Field<TransitionRecord> kTransitionFields[] = {
+    {"offset_um", &TransitionRecord::offset_um},
+    {"collision_angle_deg", &TransitionRecord::collision_angle_deg},
+    {"induction_time_ms", &TransitionRecord::induction_time_ms}};
+
+// ---------------------------------------------------------------------------------- writing
+
 const char* outcome_name(CriticalOutcome o) {
-  for (const auto& [value, name] : kOutcomes)
-    if (value == o) return name;
+  for (const auto& row : kOutcomes)
+    if (row.outcome == o) return row.name;
   return "bracketed";
 }
 
-void put_events(json& j, const EventRecord& e) {
-  j["terminal_velocity_mm_s"] = e.terminal_velocity_mm_s;
-  j["speed_at_collision_mm_s"] = nullable(e.speed_at_collision_mm_s);
-  j["speed_at_D_mm_s"] = nullable(e.speed_at_D_mm_s);
-  j["speed_at_E_mm_s"] = nullable(e.speed_at_E_mm_s);
-  j["t_B_ms"] = nullable(e.t_B_ms);
-  j["t_C_ms"] = nullable(e.t_C_ms);
-  j["t_D_ms"] = nullable(e.t_D_ms);
-  j["t_E_ms"] = nullable(e.t_E_ms);
-  j["stages_seen"] = e.stages_seen;
-  j["rotation_D_to_E_deg"] = nullable(e.rotation_D_to_E_deg);
+template <class T>
+json as_json(const T& v) {
+  return json(v);
+}
+template <class T>
+json as_json(const std::optional<T>& v) {
+  return v ? json(*v) : json(nullptr);
+}
+json as_json(CriticalOutcome o) { return outcome_name(o); }
+json as_json(EndReason e) { return end_reason_name(e); }
+template <size_t N>
+json as_json(const std::array<std::optional<double>, N>& v) {
+  json out = json::array();
+  for (const auto& x : v) out.push_back(as_json(x));
+  return out;
+}
+
+template <class R, size_t N>
+void put(json& j, const R& r, const Field<R> (&fields)[N]) {
+  for (const Field<R>& f : fields) std::visit([&](auto m) { j[f.key] = as_json(r.*m); }, f.member);
 }
 
 json transition_json(const TransitionRecord& t) {
-  return {{"offset_um", t.offset_um},
-          {"bracket_um", json::array({t.bracket_lo_um, t.bracket_hi_um})},
-          {"capture", t.capture_ends ? "ends" : "begins"},
-          {"collision_angle_deg", t.collision_angle_deg},
-          {"induction_time_ms", nullable(t.induction_time_ms)}};
+  json j;
+  put(j, t, kTransitionFields);
+  j["bracket_um"] = json::array({t.bracket_lo_um, t.bracket_hi_um});
+  j["capture"] = capture_name(t.capture_ends);
+  return j;
 }
+
+// ---------------------------------------------------------------------------------- reading
 
 [[noreturn]] void fail(const std::string& key, const std::string& message) {
   throw InputError(InputSource{"", 0, key}, message);
@@ -110,12 +185,13 @@ class Fields {
     if (!v.is_string()) wrong_type(name(key), "a string", v);
     return v.get<std::string>();
   }
-  // One of `names` (index into it).
-  size_t choice(const std::string& key, const std::vector<std::string>& names) const {
+  // The row of `table` (rows with a name) that the text at `key` names.
+  template <class Row, size_t N>
+  const Row& named(const std::string& key, const Row (&table)[N]) const {
     std::string v = text(key), all;
-    for (size_t i = 0; i < names.size(); ++i) {
-      if (v == names[i]) return i;
-      all += (i ? ", " : "") + names[i];
+    for (size_t i = 0; i < N; ++i) {
+      if (v == table[i].name) return table[i];
+      all += std::string(i ? ", " : "") + table[i].name;
     }
     fail(name(key), fmt::format("'{}' is not one of {}", v, all));
   }
@@ -137,28 +213,45 @@ class Fields {
   std::string path_;
 };
 
-EventRecord events_from(const Fields& f) {
-  EventRecord e;
-  e.terminal_velocity_mm_s = f.number("terminal_velocity_mm_s");
-  e.speed_at_collision_mm_s = f.nullable_number("speed_at_collision_mm_s");
-  e.speed_at_D_mm_s = f.nullable_number("speed_at_D_mm_s");
-  e.speed_at_E_mm_s = f.nullable_number("speed_at_E_mm_s");
-  e.t_B_ms = f.nullable_number("t_B_ms");
-  e.t_C_ms = f.nullable_number("t_C_ms");
-  e.t_D_ms = f.nullable_number("t_D_ms");
-  e.t_E_ms = f.nullable_number("t_E_ms");
-  e.stages_seen = f.small_integer("stages_seen");
-  e.rotation_D_to_E_deg = f.nullable_number("rotation_D_to_E_deg");
-  return e;
+void read(const Fields& f, const std::string& key, double& v) { v = f.number(key); }
+void read(const Fields& f, const std::string& key, std::optional<double>& v) {
+  v = f.nullable_number(key);
+}
+void read(const Fields& f, const std::string& key, int& v) { v = f.small_integer(key); }
+void read(const Fields& f, const std::string& key, long& v) { v = f.integer(key); }
+void read(const Fields& f, const std::string& key, bool& v) { v = f.boolean(key); }
+void read(const Fields& f, const std::string& key, std::optional<bool>& v) {
+  v = f.nullable_boolean(key);
+}
+void read(const Fields& f, const std::string& key, CriticalOutcome& v) {
+  v = f.named(key, kOutcomes).outcome;
+}
+void read(const Fields& f, const std::string& key, EndReason& v) {
+  v = f.named(key, kEndReasons).reason;
+}
+void read(const Fields& f, const std::string& key, std::vector<double>& v) {
+  const json& all = f.array(key);
+  v.clear();
+  for (size_t i = 0; i < all.size(); ++i)
+    v.push_back(as_number(all[i], fmt::format("{}[{}]", f.name(key), i)));
+}
+template <size_t N>
+void read(const Fields& f, const std::string& key, std::array<std::optional<double>, N>& v) {
+  const json& all = f.array(key, N);
+  for (size_t i = 0; i < N; ++i)
+    v[i] = as_nullable_number(all[i], fmt::format("{}[{}]", f.name(key), i));
+}
+
+template <class R, size_t N>
+void take(const Fields& in, R& r, const Field<R> (&fields)[N]) {
+  for (const Field<R>& f : fields) std::visit([&](auto m) { read(in, f.key, r.*m); }, f.member);
 }
 
 TransitionRecord transition_from(const Fields& t) {
   TransitionRecord x;
-  x.offset_um = t.number("offset_um");
+  take(t, x, kTransitionFields);
   std::tie(x.bracket_lo_um, x.bracket_hi_um) = t.number_pair("bracket_um");
-  x.capture_ends = t.choice("capture", {"ends", "begins"}) == 0;
-  x.collision_angle_deg = t.number("collision_angle_deg");
-  x.induction_time_ms = t.nullable_number("induction_time_ms");
+  x.capture_ends = t.named("capture", kCaptures).ends;
   return x;
 }
 
@@ -187,15 +280,9 @@ std::string failure_of(const json& record) {
 json to_json(const CaseRecord& r) {
   if (!r.error.empty()) return failed_record(r.error);
   json j;
-  put_events(j, r.events);
-  j["critical_offset_um"] = r.critical_offset_um;
+  put(j, r.events, kEventFields);
+  put(j, r, kCaseFields);
   j["bracket_um"] = json::array({r.bracket_lo_um, r.bracket_hi_um});
-  j["outcome"] = outcome_name(r.outcome);
-  j["critical_angle_deg"] = r.critical_angle_deg;
-  j["capture_probability"] = r.capture_probability;
-  j["capture_probability_outer"] = r.capture_probability_outer;
-  j["critical_induction_time_ms"] = nullable(r.critical_induction_time_ms);
-  j["verrelli_induction_time_ms"] = r.verrelli_induction_time_ms;
   json offsets = json::array(), all = json::array();
   for (const auto& t : r.transitions) {
     offsets.push_back(t.offset_um);
@@ -203,30 +290,14 @@ json to_json(const CaseRecord& r) {
   }
   j["transitions_um"] = offsets;
   j["transitions"] = all;
-  j["monotonic"] = nullable(r.monotonic);
-  j["scan_step_um"] = r.scan_step_um;
-  j["trajectories"] = r.trajectories;
-  j["steps"] = r.steps;
   return j;
 }
 
 json to_json(const CollisionRecord& r) {
   if (!r.error.empty()) return failed_record(r.error);
   json j;
-  put_events(j, r.events);
-  j["x0_um"] = r.x0_um;
-  j["collision_angle_deg"] = nullable(r.collision_angle_deg);
-  j["captured"] = r.captured;
-  j["end_reason"] = end_reason_name(r.end_reason);
-  j["induction_time_ms"] = nullable(r.induction_time_ms);
-  j["max_speed_after_C_mm_s"] = r.max_speed_after_C_mm_s;
-  j["max_speed_polar_angle_deg"] = r.max_speed_polar_angle_deg;
-  j["speed_extrema_D_to_E_mm_s"] = r.speed_extrema_D_to_E_mm_s;
-  json durations = json::array();
-  for (const auto& d : r.stage_durations_ms) durations.push_back(nullable(d));
-  j["stage_durations_ms"] = durations;
-  j["trajectories"] = r.trajectories;
-  j["steps"] = r.steps;
+  put(j, r.events, kEventFields);
+  put(j, r, kCollisionFields);
   return j;
 }
 
@@ -234,22 +305,10 @@ CaseRecord case_record_from_json(const json& j) {
   Fields f(j, "");
   CaseRecord r;
   if ((r.error = failure_of(j)) != "") return r;
-  r.events = events_from(f);
-  std::vector<std::string> outcomes;
-  for (const auto& o : kOutcomes) outcomes.push_back(o.second);
-  r.outcome = kOutcomes[f.choice("outcome", outcomes)].first;
-  r.critical_offset_um = f.number("critical_offset_um");
+  take(f, r.events, kEventFields);
+  take(f, r, kCaseFields);
   std::tie(r.bracket_lo_um, r.bracket_hi_um) = f.number_pair("bracket_um");
-  r.critical_angle_deg = f.number("critical_angle_deg");
-  r.capture_probability = f.number("capture_probability");
-  r.capture_probability_outer = f.number("capture_probability_outer");
-  r.critical_induction_time_ms = f.nullable_number("critical_induction_time_ms");
-  r.verrelli_induction_time_ms = f.number("verrelli_induction_time_ms");
   r.transitions = transitions_from(f);
-  r.monotonic = f.nullable_boolean("monotonic");
-  r.scan_step_um = f.number("scan_step_um");
-  r.trajectories = f.small_integer("trajectories");
-  r.steps = f.integer("steps");
   return r;
 }
 
@@ -257,26 +316,8 @@ CollisionRecord collision_record_from_json(const json& j) {
   Fields f(j, "");
   CollisionRecord r;
   if ((r.error = failure_of(j)) != "") return r;
-  r.events = events_from(f);
-  r.x0_um = f.number("x0_um");
-  r.collision_angle_deg = f.nullable_number("collision_angle_deg");
-  r.captured = f.boolean("captured");
-  std::vector<std::string> reasons;
-  for (const auto& e : kEndReasons) reasons.push_back(e.name);
-  r.end_reason = kEndReasons[f.choice("end_reason", reasons)].reason;
-  r.induction_time_ms = f.nullable_number("induction_time_ms");
-  r.max_speed_after_C_mm_s = f.number("max_speed_after_C_mm_s");
-  r.max_speed_polar_angle_deg = f.number("max_speed_polar_angle_deg");
-  const json& extrema = f.array("speed_extrema_D_to_E_mm_s");
-  for (size_t i = 0; i < extrema.size(); ++i)
-    r.speed_extrema_D_to_E_mm_s.push_back(
-        as_number(extrema[i], fmt::format("speed_extrema_D_to_E_mm_s[{}]", i)));
-  const json& durations = f.array("stage_durations_ms", r.stage_durations_ms.size());
-  for (size_t i = 0; i < r.stage_durations_ms.size(); ++i)
-    r.stage_durations_ms[i] =
-        as_nullable_number(durations[i], fmt::format("stage_durations_ms[{}]", i));
-  r.trajectories = f.small_integer("trajectories");
-  r.steps = f.integer("steps");
+  take(f, r.events, kEventFields);
+  take(f, r, kCollisionFields);
   return r;
 }
 

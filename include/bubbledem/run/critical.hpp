@@ -35,6 +35,17 @@ struct CaptureTransition {
   std::optional<double> induction_time_s;  // its tau (empty if E was never reached)
 };
 
+// capture_ends as the JSON files (capture_map.json, journals) write it: "capture": "ends".
+struct CaptureInfo {
+  bool ends;
+  const char* name;
+};
+
+inline constexpr CaptureInfo kCaptures[] = {{true, "ends"}, {false, "begins"}};
+constexpr const char* capture_name(bool capture_ends) {
+  return kCaptures[capture_ends ? 0 : 1].name;
+}
+
 struct CriticalResult {
   CriticalOutcome outcome = CriticalOutcome::bracketed;
   double offset_m = 0;                // R_c: the outermost captured offset
