@@ -15,13 +15,10 @@ namespace {
 constexpr double kRadToDeg = 180 / std::numbers::pi;
 
 std::string event_label(const TrajectoryResult& r, double t) {
-  std::string out;
-  const std::pair<const char*, const std::optional<Sample>*> named[] = {
-      {"B", &r.events.B}, {"C", &r.events.C}, {"D", &r.events.D},
-      {"E", &r.events.E}, {"end", &r.events.end}};
-  if (t == 0) out = "A";
-  for (const auto& [name, e] : named)
-    if (*e && (*e)->t_s == t) out += (out.empty() ? "" : "+") + std::string(name);
+  std::string out = t == 0 ? "A" : "";
+  for (const EventInfo& e : kEvents)
+    if (const auto& s = r.events.*e.sample; s && s->t_s == t)
+      out += (out.empty() ? "" : "+") + std::string(e.name);
   return out;
 }
 
@@ -88,11 +85,8 @@ nlohmann::json trajectory_summary(const TrajectoryResult& r) {
   j["terminal_velocity_mm_s"] = r.terminal_velocity_m_s * 1e3;
   j["max_speed_mm_s"] = r.max_speed_m_s * 1e3;
   j["induction_time_ms"] = opt(r.induction_time_s(), 1e3);
-  j["t_B_s"] = event_time(e.B);
-  j["t_C_s"] = event_time(e.C);
-  j["t_D_s"] = event_time(e.D);
-  j["t_E_s"] = event_time(e.E);
-  j["t_end_s"] = event_time(e.end);
+  for (const EventInfo& ev : kEvents)
+    j[std::string("t_") + ev.name + "_s"] = event_time(e.*ev.sample);
   j["speed_at_B_mm_s"] = event_speed(e.B);
   j["speed_at_D_mm_s"] = event_speed(e.D);
   j["speed_at_E_mm_s"] = event_speed(e.E);

@@ -54,8 +54,8 @@ std::optional<EndReason> end_reason(const Model& m, StopAt stop_at,
 }
 
 void merge_event_rows(TrajectoryResult& r) {
-  for (const auto* e : {&r.events.B, &r.events.C, &r.events.D, &r.events.E, &r.events.end})
-    if (*e) r.samples.push_back(**e);
+  for (const EventInfo& e : kEvents)
+    if (const auto& s = r.events.*e.sample) r.samples.push_back(*s);
   std::stable_sort(r.samples.begin(), r.samples.end(),
                    [](const Sample& a, const Sample& b) { return a.t_s < b.t_s; });
   r.samples.erase(std::unique(r.samples.begin(), r.samples.end(),

@@ -29,6 +29,17 @@ struct Events {
   std::optional<Sample> B, C, D, E, end;
 };
 
+// The events in time order, by the names trajectory.csv's event column and summary.json's
+// t_<name>_s give them.
+struct EventInfo {
+  const char* name;
+  std::optional<Sample> Events::*sample;
+};
+
+inline constexpr EventInfo kEvents[] = {
+    {"B", &Events::B}, {"C", &Events::C},     {"D", &Events::D},
+    {"E", &Events::E}, {"end", &Events::end}};
+
 // How a run ended: docs/model.md section 5, "end", and the early stops of run.stop_at and of a
 // collision gap. kEndReasons gives each its text, the one summary.json, journals, tables and
 // Python show.
