@@ -229,7 +229,7 @@ void Swarm::record_row() {
   row.pairs_in_range = pairs_in_range_;
   row.contacts = contacts_;
   r_.series.push_back(row);
-  next_row_s_ = (std::floor(t_s_ / s_.sample_interval_s) + 1) * s_.sample_interval_s;
+  next_row_s_ = next_sample_time_s(t_s_, s_.sample_interval_s);
 }
 
 SwarmResult Swarm::finish(std::chrono::steady_clock::time_point start) {

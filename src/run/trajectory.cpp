@@ -72,7 +72,7 @@ Eigen::Vector3d release_point(const Params& p, double x0_m, double y0_m) {
 void decimate(std::vector<Sample>& out, const Sample& s, double interval, double& next) {
   if (s.t_s < next) return;
   out.push_back(s);
-  next = (std::floor(s.t_s / interval) + 1) * interval;
+  next = next_sample_time_s(s.t_s, interval);
 }
 
 // The state at the start of a run: at release, or the shared prefix moved to (x0, y0).
@@ -120,7 +120,7 @@ SettledStart settle_freely(const Model& m) {
   SettledStart out;
   out.samples.push_back(sample_of(st));
   if (m.flow) z_stop = kInfinity;  // not shared: run_trajectory starts every offset afresh
-  double next_sample = p.sample_interval_s;
+  double next_sample = next_sample_time_s(st.t_s, p.sample_interval_s);
   const double z_rose = p.release_height_bubble_radii * p.bubble_radius_m + 2 * m.derived.R;
   while (st.particle().x.z() > z_stop && st.particle().x.z() < z_rose && st.t_s < p.max_time_s &&
          st.steps < p.max_steps) {
@@ -146,8 +146,7 @@ TrajectoryRun::TrajectoryRun(const Model& m, const RunSpec& spec, const SettledS
   r_.shape_name = m.shape->name;
   r_.equivalent_radius_m = m.shape->equivalent_radius_m;
   st_ = start_state(m, spec, start, r_, det_);
-  const double interval = r_.params.sample_interval_s;
-  next_sample_ = (std::floor(st_.t_s / interval) + 1) * interval;
+  next_sample_ = next_sample_time_s(st_.t_s, r_.params.sample_interval_s);
   last_good_ = sample_of(st_);
 }
 

@@ -3,6 +3,7 @@
 // (run/swarm.hpp) steps many with one step size. It holds the State, the observers (the stage
 // detector, the decimated samples) and the end rule of docs/model.md section 5.
 #include <chrono>
+#include <cmath>
 #include <optional>
 #include <string>
 
@@ -12,6 +13,12 @@
 #include "run/stage_detector.hpp"
 
 namespace bubbledem {
+
+// The sampling time after t_s (output.sample_interval_s, a swarm's series): the next whole
+// multiple of the interval, so that a run sampled from a prefix keeps the same times.
+inline double next_sample_time_s(double t_s, double interval_s) {
+  return (std::floor(t_s / interval_s) + 1) * interval_s;
+}
 
 class TrajectoryRun {
  public:
