@@ -7,7 +7,9 @@
   tools/plot.py study STUDY_DIR [--out DIR]   Figures 11, 13, 14 (phi_c, P_cap, tau_c against
                                               shape for each contact angle, error bars over
                                               postures, the paper's values beside ours) from
-                                              `bubbledem study --out STUDY_DIR`
+                                              `bubbledem study --out STUDY_DIR`, one set per
+                                              value of the further axes, named as its
+                                              report.md links them
   tools/plot.py swarm SWARM_DIR [--out DIR]   captured fraction and bubble coverage against
                                               time (swarm_capture) from a swarm run's swarm.json
   tools/plot.py montage IMG... --labels L... --out FILE   images side by side, labelled
@@ -20,6 +22,7 @@ import csv
 import json
 import math
 import pathlib
+import re
 import sys
 
 import matplotlib
@@ -226,15 +229,18 @@ def figure5(run, out_dir, formats):
 # --------------------------------------------------------------------------- study figures
 
 
-# The further study axes that get figures of their own, as summary.csv columns: a variant
-# is one value of each; its figures' file suffix and title part (report.cpp, figure_variants,
-# names them the same way).
-AXIS_COLUMNS = {
-    "film_model": (lambda v: "" if v == "paper" else f"_{v}", lambda v: f"film.model = {v}"),
-    "edge_radius_um": (lambda v: f"_re{v}um", lambda v: f"r_e = {v} µm"),
-    "tpcl_model": (lambda v: "" if v == "instant" else f"_{v}", lambda v: f"tpcl.model = {v}"),
-    "kappa0_1_s": (lambda v: f"_k0{v}", lambda v: f"κ⁰ = {v} s⁻¹"),
-}
+# The further study axes that get figures of their own, as summary.csv columns, in the order
+# report.cpp (figure_variants) combines them: a variant is one value of each. Its figures'
+# file names and title come from the study's report.md, which links every variant's figures
+# (report_figures): bubbledem names them, this script follows.
+AXIS_COLUMNS = ["film_model", "edge_radius_um", "tpcl_model", "kappa0_1_s"]
+
+# A figure in report.md's Figures section:
+#   ![Figure 11: critical collision angle (film.model = surface, r_e = 2 µm)](plots/STEM.png)
+# the caption in parentheses (one "key = value unit" part per axis, in AXIS_COLUMNS' order)
+# only where the study has further axes.
+FIGURE_LINK = re.compile(
+    r"^!\[Figure \d+: .*?(?: \((?P<title>.*)\))?\]\(plots/(?P<stem>[^)/]+)\.png\)$", re.M)
 
 
 def study_variants(study_dir):
@@ -252,16 +258,47 @@ def study_variants(study_dir):
     return variants
 
 
-def variant_names(variant):
-    """(file suffix, title part) of a variant."""
-    suffix = "".join(AXIS_COLUMNS[c][0](v) for c, v in variant.items())
-    title = ", ".join(AXIS_COLUMNS[c][1](v) for c, v in variant.items())
-    return suffix, title
+def report_figures(study_dir):
+    """{axis values: ({quantity: file stem}, [title part per axis])} for every variant whose
+    figures report.md links, keyed by the values its title parts give ("r_e = 2 µm": "2"); None
+    without a report.md."""
+    path = pathlib.Path(study_dir) / "report.md"
+    if not path.is_file():
+        return None
+    out = {}
+    for m in FIGURE_LINK.finditer(path.read_text()):
+        quantity = [q for q, spec in QUANTITIES.items() if m["stem"].startswith(spec[4])]
+        if not quantity:
+            continue
+        parts = m["title"].split(", ") if m["title"] else []
+        values = tuple(p.partition(" = ")[2].split(" ")[0] for p in parts)
+        out.setdefault(values, ({}, parts))[0][quantity[0]] = m["stem"]
+    return out
+
+
+def variant_names(study_dir, variant, figures):
+    """({quantity: file stem}, {column: title part}) of a variant, as report.md names them
+    (figures: report_figures)."""
+    report = pathlib.Path(study_dir) / "report.md"
+    if figures is None and not variant:  # no report and no further axes: the plain names
+        return {q: spec[4] for q, spec in QUANTITIES.items()}, {}
+    if figures is None:
+        raise InputError(f"{report}: no such file (its Figures section names the figures of "
+                         "the further axes' values)")
+    stems, parts = figures.get(tuple(variant.values()), ({}, []))
+    missing = [spec[4] for q, spec in QUANTITIES.items() if q not in stems]
+    if missing:
+        where = ", ".join(f"{c} = {v}" for c, v in variant.items()) or "the study"
+        raise InputError(f"{report}: no figure "
+                         f"{', '.join(missing)} for {where} (its Figures section names them)")
+    return stems, dict(zip(variant, parts))
 
 
 def study_tables(study_dir):
-    """[(variant, study table)] for every variant (study_variants)."""
-    return [(v, study_table(study_dir, v)) for v in study_variants(study_dir)]
+    """[(variant, its names (variant_names), study table)] for every variant (study_variants)."""
+    figures = report_figures(study_dir)
+    return [(v, variant_names(study_dir, v, figures), study_table(study_dir, v))
+            for v in study_variants(study_dir)]
 
 
 def study_table(study_dir, variant=None):
@@ -305,12 +342,13 @@ def shape_positions(keys):
     return shapes, {s: i for i, s in enumerate(shapes)}
 
 
-def study_figure(table, quantity, out_dir, formats, variant=None):
-    mean_col, _std, _col, ylabel, stem = QUANTITIES[quantity]
-    suffix, title = variant_names(variant or {})
+def study_figure(table, quantity, out_dir, formats, names):
+    """The figure of one quantity for one variant, named (names: variant_names) as report.md
+    links it."""
+    mean_col, _std, _col, ylabel, plain_stem = QUANTITIES[quantity]
+    stem, title = names[0][quantity], ", ".join(names[1].values())
     title_model = f", {title}" if title else ""
-    figure_number = stem.split("_")[0][6:]
-    stem += suffix
+    figure_number = plain_stem.split("_")[0][6:]
     data = table[quantity]
     shapes, pos = shape_positions(data.keys())
     thetas = sorted({t for _, t in data.keys()})
@@ -356,6 +394,7 @@ def edge_radius_figure(study_dir, out_dir, formats):
     variants = [v for v in study_variants(study_dir) if "edge_radius_um" in v]
     if not variants:
         return []
+    _, parts = variant_names(study_dir, variants[0], report_figures(study_dir))
     first = {c: v for c, v in variants[0].items() if c != "edge_radius_um"}
     variants = [v for v in variants if all(v[c] == x for c, x in first.items())]
     radii = [float(v["edge_radius_um"]) for v in variants]
@@ -378,7 +417,7 @@ def edge_radius_figure(study_dir, out_dir, formats):
         ax.set_ylabel(QUANTITIES[q][3])
         ax.grid(alpha=0.3)
     axes[0].legend(fontsize=7)
-    _, title = variant_names(first)
+    title = ", ".join(p for c, p in parts.items() if c != "edge_radius_um")
     fig.suptitle(f"Mean over postures against the edge radius, θ = {theta:g}°"
                  + (f", {title}" if title else ""), fontsize=10)
     return save(fig, out_dir, "figure_edge_radius", formats)
@@ -506,8 +545,8 @@ def main(argv):
         elif a.command == "study":
             out = pathlib.Path(a.out or pathlib.Path(a.study_dir) / "plots")
             formats = a.formats.split(",")
-            written = [p for variant, table in study_tables(a.study_dir) for q in QUANTITIES
-                       for p in study_figure(table, q, out, formats, variant)]
+            written = [p for _variant, names, table in study_tables(a.study_dir)
+                       for q in QUANTITIES for p in study_figure(table, q, out, formats, names)]
             written += edge_radius_figure(a.study_dir, out, formats)
         elif a.command == "swarm":
             swarm = load_swarm(a.swarm_dir)

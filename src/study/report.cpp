@@ -119,8 +119,10 @@ std::string differences_note() {
          "0.13°/µm times that.\n\n";
 }
 
-// The figures' variants: every combination of the film-model and edge-radius values, as
-// (file suffix, caption part); tools/plot.py (AXIS_COLUMNS) names them the same way.
+// The figures' variants: every combination of the values of these axes, as (file suffix,
+// caption part). The one place that names the figures: tools/plot.py takes their file names
+// and titles from the links figures_section writes, one "key = value" caption part per axis
+// (it combines the same axes, AXIS_COLUMNS, in this order).
 std::vector<std::pair<std::string, std::string>> figure_variants(const Study& s) {
   std::vector<std::pair<std::string, std::string>> out{{"", ""}};
   auto extend = [&](const char* column, auto suffix, auto caption) {
