@@ -15,13 +15,10 @@ namespace {
 constexpr double kRadToDeg = 180 / std::numbers::pi;
 
 std::string event_label(const TrajectoryResult& r, double t) {
-  std::string out;
-  const std::pair<const char*, const std::optional<Sample>*> named[] = {
-      {"B", &r.events.B}, {"C", &r.events.C}, {"D", &r.events.D},
-      {"E", &r.events.E}, {"end", &r.events.end}};
-  if (t == 0) out = "A";
-  for (const auto& [name, e] : named)
-    if (*e && (*e)->t_s == t) out += (out.empty() ? "" : "+") + std::string(name);
+  std::string out = t == 0 ? "A" : "";
+  for (const EventInfo& e : kEvents)
+    if (const auto& s = r.events.*e.sample; s && s->t_s == t)
+      out += (out.empty() ? "" : "+") + std::string(e.name);
   return out;
 }
 
@@ -50,9 +47,8 @@ std::vector<TrajectoryColumn> trajectory_columns(const TrajectoryResult& r) {
   c.push_back({"attached", Kind::boolean, {}, {}});
   c.push_back({"event", Kind::text, {}, {}});
   const Params& p = r.params;
-  for (int i = 0; i < kForceCount; ++i)
-    if (p.forces_on[i])
-      c.push_back({std::string("F_") + force_name(static_cast<Force>(i)) + "_N", Kind::real, {}, {}});
+  for (const ForceInfo& f : kForces)
+    if (p.on(f.force)) c.push_back({force_column(f.force), Kind::real, {}, {}});
   for (auto& col : c) {
     if (col.kind == Kind::text) col.labels.reserve(r.samples.size());
     else col.values.reserve(r.samples.size());
@@ -64,8 +60,8 @@ std::vector<TrajectoryColumn> trajectory_columns(const TrajectoryResult& r) {
                      s.h_m, s.alpha_rad * kRadToDeg, double(s.stage), s.attached ? 1.0 : 0.0})
       c[k++].values.push_back(v);
     c[k++].labels.push_back(event_label(r, s.t_s));
-    for (int i = 0; i < kForceCount; ++i)
-      if (p.forces_on[i]) c[k++].values.push_back(s.normal_N[i]);
+    for (const ForceInfo& f : kForces)
+      if (p.on(f.force)) c[k++].values.push_back(s.normal_N[static_cast<int>(f.force)]);
   }
   return c;
 }
@@ -82,18 +78,15 @@ nlohmann::json trajectory_summary(const TrajectoryResult& r) {
   nlohmann::json j;
   j["shape"] = r.shape_name;
   j["captured"] = r.captured;
-  j["end_reason"] = r.end_reason;
+  j["end_reason"] = end_reason_name(r.end_reason);
   if (!r.error.empty()) j["error"] = r.error;
   j["collision_angle_deg"] = opt(r.collision_angle_deg());
   j["speed_at_collision_mm_s"] = event_speed(e.C);
   j["terminal_velocity_mm_s"] = r.terminal_velocity_m_s * 1e3;
   j["max_speed_mm_s"] = r.max_speed_m_s * 1e3;
   j["induction_time_ms"] = opt(r.induction_time_s(), 1e3);
-  j["t_B_s"] = event_time(e.B);
-  j["t_C_s"] = event_time(e.C);
-  j["t_D_s"] = event_time(e.D);
-  j["t_E_s"] = event_time(e.E);
-  j["t_end_s"] = event_time(e.end);
+  for (const EventInfo& ev : kEvents)
+    j[std::string("t_") + ev.name + "_s"] = event_time(e.*ev.sample);
   j["speed_at_B_mm_s"] = event_speed(e.B);
   j["speed_at_D_mm_s"] = event_speed(e.D);
   j["speed_at_E_mm_s"] = event_speed(e.E);

@@ -9,6 +9,7 @@
 #include "bubbledem/config.hpp"
 #include "bubbledem/error.hpp"
 #include "bubbledem/base/task_pool.hpp"
+#include "bubbledem/run/critical.hpp"
 #include "run/line_scan.hpp"
 #include "run/outcome_grid.hpp"
 
@@ -99,13 +100,13 @@ nlohmann::json ray_json(const MapRay& r) {
                    {"x_um", q.offset_m * std::cos(r.azimuth_rad) * 1e6},
                    {"y_um", q.offset_m * std::sin(r.azimuth_rad) * 1e6},
                    {"captured", q.captured},
-                   {"end_reason", q.end_reason},
+                   {"end_reason", end_reason_name(q.end_reason)},
                    {"collision_angle_deg", opt(q.angle_deg)},
                    {"induction_time_ms", opt(q.induction_time_s, 1e3)}});
   for (const auto& t : r.transitions)
     ts.push_back({{"offset_um", t.offset_m * 1e6},
                   {"bracket_um", {t.bracket_lo_m * 1e6, t.bracket_hi_m * 1e6}},
-                  {"capture", t.capture_ends ? "ends" : "begins"}});
+                  {"capture", capture_name(t.capture_ends)}});
   return {{"azimuth_deg", r.azimuth_rad * 180 / std::numbers::pi},
           {"area_fraction", r.area_fraction},
           {"outermost_captured_um", opt(r.outermost_captured_m, 1e6)},

@@ -28,8 +28,9 @@ struct Particle {
   double residual_force_N = 0;  // m |v' - v| / dt over the last step
 };
 
-bool leaves_the_swarm(const std::string& reason) {
-  return reason == "passed" || reason == "rose" || reason == "numerical";
+bool leaves_the_swarm(EndReason reason) {
+  return reason == EndReason::passed || reason == EndReason::rose ||
+         reason == EndReason::numerical;
 }
 
 class Swarm {
@@ -223,7 +224,7 @@ void Swarm::record_row() {
   row.pairs_in_range = pairs_in_range_;
   row.contacts = contacts_;
   r_.series.push_back(row);
-  next_row_s_ = (std::floor(t_s_ / s_.sample_interval_s) + 1) * s_.sample_interval_s;
+  next_row_s_ = next_sample_time_s(t_s_, s_.sample_interval_s);
 }
 
 SwarmResult Swarm::finish(std::chrono::steady_clock::time_point start) {

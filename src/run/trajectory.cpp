@@ -31,31 +31,31 @@ Sample sample_of(const State& st) {
 }
 
 // docs/model.md section 5, "end"; plus the early stops of run.stop_at.
-std::optional<std::string> end_reason(const Model& m, StopAt stop_at,
-                                      const std::optional<double>& collision_gap_m,
-                                      const State& st, const StageDetector& det) {
+std::optional<EndReason> end_reason(const Model& m, StopAt stop_at,
+                                    const std::optional<double>& collision_gap_m, const State& st,
+                                    const StageDetector& det) {
   const Params& p = m.params;
   ParticleState s = st.particle();
-  if (collision_gap_m && st.gap.h_m <= *collision_gap_m) return "collided";
+  if (collision_gap_m && st.gap.h_m <= *collision_gap_m) return EndReason::collided;
   if (st.film.attached) {
-    if (stop_at == StopAt::rupture) return "D";
-    if (stop_at == StopAt::stable_tpcl && det.events().E) return "E";
+    if (stop_at == StopAt::rupture) return EndReason::rupture;
+    if (stop_at == StopAt::stable_tpcl && det.events().E) return EndReason::stable_tpcl;
     bool at_rest = s.v.norm() < p.rest_speed_m_s &&
                    s.omega.norm() * m.circumscribed_radius_m() < p.rest_speed_m_s;
-    if (at_rest && det.events().E) return "rest";
+    if (at_rest && det.events().E) return EndReason::rest;
   } else if (s.x.z() < -(p.bubble_radius_m + 2 * m.derived.R)) {
-    return "passed";
+    return EndReason::passed;
   } else if (s.x.z() > p.release_height_bubble_radii * p.bubble_radius_m + 2 * m.derived.R) {
-    return "rose";  // lighter than the liquid: it never reaches the bubble
+    return EndReason::rose;  // lighter than the liquid: it never reaches the bubble
   }
-  if (st.t_s >= p.max_time_s) return "time_limit";
-  if (st.steps >= p.max_steps) return "step_limit";
+  if (st.t_s >= p.max_time_s) return EndReason::time_limit;
+  if (st.steps >= p.max_steps) return EndReason::step_limit;
   return std::nullopt;
 }
 
 void merge_event_rows(TrajectoryResult& r) {
-  for (const auto* e : {&r.events.B, &r.events.C, &r.events.D, &r.events.E, &r.events.end})
-    if (*e) r.samples.push_back(**e);
+  for (const EventInfo& e : kEvents)
+    if (const auto& s = r.events.*e.sample) r.samples.push_back(*s);
   std::stable_sort(r.samples.begin(), r.samples.end(),
                    [](const Sample& a, const Sample& b) { return a.t_s < b.t_s; });
   r.samples.erase(std::unique(r.samples.begin(), r.samples.end(),
@@ -72,7 +72,7 @@ Eigen::Vector3d release_point(const Params& p, double x0_m, double y0_m) {
 void decimate(std::vector<Sample>& out, const Sample& s, double interval, double& next) {
   if (s.t_s < next) return;
   out.push_back(s);
-  next = (std::floor(s.t_s / interval) + 1) * interval;
+  next = next_sample_time_s(s.t_s, interval);
 }
 
 // The state at the start of a run: at release, or the shared prefix moved to (x0, y0).
@@ -120,7 +120,7 @@ SettledStart settle_freely(const Model& m) {
   SettledStart out;
   out.samples.push_back(sample_of(st));
   if (m.flow) z_stop = kInfinity;  // not shared: run_trajectory starts every offset afresh
-  double next_sample = p.sample_interval_s;
+  double next_sample = next_sample_time_s(st.t_s, p.sample_interval_s);
   const double z_rose = p.release_height_bubble_radii * p.bubble_radius_m + 2 * m.derived.R;
   while (st.particle().x.z() > z_stop && st.particle().x.z() < z_rose && st.t_s < p.max_time_s &&
          st.steps < p.max_steps) {
@@ -146,8 +146,7 @@ TrajectoryRun::TrajectoryRun(const Model& m, const RunSpec& spec, const SettledS
   r_.shape_name = m.shape->name;
   r_.equivalent_radius_m = m.shape->equivalent_radius_m;
   st_ = start_state(m, spec, start, r_, det_);
-  const double interval = r_.params.sample_interval_s;
-  next_sample_ = (std::floor(st_.t_s / interval) + 1) * interval;
+  next_sample_ = next_sample_time_s(st_.t_s, r_.params.sample_interval_s);
   last_good_ = sample_of(st_);
 }
 
@@ -155,10 +154,10 @@ void TrajectoryRun::fail(const SimulationError& e) {
   det_.finish(last_good_);
   r_.error = fmt::format("after step {} (t = {:g} s, the last good state): {}", st_.steps,
                          last_good_.t_s, e.what());
-  reason_ = "numerical";
+  reason_ = EndReason::numerical;
 }
 
-const std::optional<std::string>& TrajectoryRun::observe(const ProgressFn& progress) {
+const std::optional<EndReason>& TrajectoryRun::observe(const ProgressFn& progress) {
   Sample s = sample_of(st_);
   last_good_ = s;
   det_.observe(s, st_.alpha_rate_rad_s, st_.ruptured_this_step);
@@ -174,7 +173,7 @@ const std::optional<std::string>& TrajectoryRun::observe(const ProgressFn& progr
 
 TrajectoryResult TrajectoryRun::finish() {
   if (!reason_) throw std::logic_error("TrajectoryRun::finish before an end reason");
-  if (*reason_ != "numerical") det_.finish(last_good_);
+  if (*reason_ != EndReason::numerical) det_.finish(last_good_);
   r_.events = det_.events();
   r_.end_reason = *reason_;
   r_.captured = st_.film.attached;

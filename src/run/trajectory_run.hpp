@@ -3,6 +3,7 @@
 // (run/swarm.hpp) steps many with one step size. It holds the State, the observers (the stage
 // detector, the decimated samples) and the end rule of docs/model.md section 5.
 #include <chrono>
+#include <cmath>
 #include <optional>
 #include <string>
 
@@ -12,6 +13,12 @@
 #include "run/stage_detector.hpp"
 
 namespace bubbledem {
+
+// The sampling time after t_s (output.sample_interval_s, a swarm's series): the next whole
+// multiple of the interval, so that a run sampled from a prefix keeps the same times.
+inline double next_sample_time_s(double t_s, double interval_s) {
+  return (std::floor(t_s / interval_s) + 1) * interval_s;
+}
 
 class TrajectoryRun {
  public:
@@ -23,10 +30,10 @@ class TrajectoryRun {
   const State& state() const { return st_; }
   // After each step: the sample to the observers, then the end rule (re-evaluated every step:
   // a swarm's particle at rest can be set moving again).
-  const std::optional<std::string>& observe(const ProgressFn& progress = nullptr);
-  // A step that threw: the run ends "numerical" at the last good state.
+  const std::optional<EndReason>& observe(const ProgressFn& progress = nullptr);
+  // A step that threw: the run ends numerical at the last good state.
   void fail(const SimulationError& e);
-  const std::optional<std::string>& reason() const { return reason_; }
+  const std::optional<EndReason>& reason() const { return reason_; }
   const StageDetector& detector() const { return det_; }
   // The result, once there is an end reason (consumes the run).
   TrajectoryResult finish();
@@ -40,7 +47,7 @@ class TrajectoryRun {
   State st_;
   Sample last_good_;
   double next_sample_ = 0, next_progress_ = 0.05;
-  std::optional<std::string> reason_;
+  std::optional<EndReason> reason_;
 };
 
 }  // namespace bubbledem
