@@ -51,10 +51,6 @@ class ContactLineLaw {
 
 std::shared_ptr<const ContactLineLaw> make_contact_line_law(const Params& p);
 
-}  // namespace bubbledem
-
-namespace bubbledem {
-
 // Every force of one step: the body forces (gravity, buoyancy, Stokes drag on the
 // volume-equivalent sphere), then the film law's rows before rupture, or the attached row after
 // it (capillary and pressure forces, the contact-line law's dashpot), summed (sum_rows).
