@@ -19,9 +19,10 @@ ContactRow ContactRow::at_point(const Eigen::Vector3d& point, const Eigen::Vecto
 }
 
 const ContactRow& ForceAssembly::contact() const {
+  static const ContactRow kNoRow;  // an assembly without rows (a body alone): J = 0
   for (const ContactRow& row : rows)
     if (row.tracks_gap) return row;
-  return rows.front();
+  return rows.empty() ? kNoRow : rows.front();
 }
 
 double ForceAssembly::damping(Force f) const {
