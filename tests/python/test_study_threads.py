@@ -126,7 +126,10 @@ class TheGilIsReleased(unittest.TestCase):
     def test_the_probe_sees_a_call_that_holds_the_gil(self):
         ticks, seconds = self.during(lambda: sum(range(30_000_000)))  # C, holding the GIL
         self.assertGreater(seconds, 0.1)
-        self.assertLess(ticks, 3)
+        # The main thread may run a few times at the call's edges (a GIL switch interval, 5 ms,
+        # between span["start"] and the C loop; more on a loaded machine: 4 seen with other
+        # builds running), but nowhere near the > 20 a call without the GIL gives it.
+        self.assertLess(ticks, 10)
 
 
 if __name__ == "__main__":
