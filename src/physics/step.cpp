@@ -33,8 +33,7 @@ void set_velocity(State& s, const Vec6& u) {
   s.omega_rad_s = to_bt(u.tail<3>());
 }
 
-Mat6 mass_matrix(const Model& m, const State& s) {
-  Eigen::Matrix3d R = s.rotation();
+Mat6 mass_matrix(const Model& m, const Eigen::Matrix3d& R) {
   Mat6 M = Mat6::Zero();
   M.topLeftCorner<3, 3>() = m.derived.mass_kg * Eigen::Matrix3d::Identity();
   M.bottomRightCorner<3, 3>() = R * m.inertia_local_kg_m2.asDiagonal() * R.transpose();
@@ -90,9 +89,10 @@ Vec6 liquid_at(const Model& m, const Eigen::Vector3d& x) {
 
 // Stage "forces": every law at the start of the step, Euler's gyroscopic torque
 // -omega x (I omega) (explicit) and the fictitious forces of the motion about the bubble.
-ForceAssembly stage_forces(const Model& m, State& s, const ParticleState& p, const Mat6& M) {
+ForceAssembly stage_forces(const Model& m, State& s, const ParticleState& p,
+                           const Eigen::Matrix3d& R, const Mat6& M) {
   ForceAssembly a =
-      assemble_forces(m, p, s.rotation(), s.gap, s.film, s.film_workspace.get());
+      assemble_forces(m, p, R, s.gap, s.film, s.film_workspace.get());
   if (m.flow) {  // the drag -C_drag (u - liquid): its liquid part is explicit (docs/flow.md)
     a.liquid = liquid_at(m, p.x);
     a.F += a.C_drag * a.liquid;
@@ -229,8 +229,9 @@ StepWork begin_step(const Model& m, State& s) {
   StepWork w;
   w.p = s.particle();
   w.u = velocity_of(w.p);
-  w.M = mass_matrix(m, s);
-  w.a = stage_forces(m, s, w.p, w.M);
+  const Eigen::Matrix3d R = s.rotation();  // body -> world, once per step
+  w.M = mass_matrix(m, R);
+  w.a = stage_forces(m, s, w.p, R, w.M);
   w.wanted_s = stage_step_size(m, s, w.p, w.a);
   return w;
 }
