@@ -36,6 +36,9 @@ std::string per_shape_table(const Models& M) {
   return t + "\n";
 }
 
+// 100 x as a percent for "{:.0f}", without a "-0" for a share that rounds to nothing.
+double percent(double fraction) { return std::fabs(100 * fraction) <= 0.5 ? 0.0 : 100 * fraction; }
+
 // The share of the paper's shape effect a model gives, averaged over the angles it has.
 std::string effect_rows(const Models& M, std::string& verdict) {
   const auto& models = M.s.axes[M.axis].labels;
@@ -64,7 +67,7 @@ std::string effect_rows(const Models& M, std::string& verdict) {
       if (n[k] > 0)
         verdict += fmt::format("- {}, {}: {:.0f} % of the paper's shape effect "
                                "(mean over {} angle{}: {:+.{}f} {} against the paper's {:+.{}f} {}).\n",
-                               kQuantities[q].name, M.name(models[k]), 100 * model_sum[k] / paper_sum[k], n[k],
+                               kQuantities[q].name, M.name(models[k]), percent(model_sum[k] / paper_sum[k]), n[k],
                                n[k] > 1 ? "s" : "", model_sum[k] / n[k], kQuantities[q].decimals,
                                kQuantities[q].unit, paper_sum[k] / n[k], kQuantities[q].decimals,
                                kQuantities[q].unit);
