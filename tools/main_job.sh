@@ -6,7 +6,9 @@
 # (tools/regenerate_docs.sh --results out/paper copies them into docs/results/paper/).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-tools/build.sh
+# The study needs the command alone: not the tests, the tools or the Python module, nor
+# ParaView (the test of VTK output's only need; tools/test.sh installs and builds those).
+BUBBLEDEM_NO_PARAVIEW=1 tools/build.sh bubbledem
 built=$SECONDS
 build/bubbledem study experiments/paper.toml --out out/paper
 /usr/bin/python3 tools/plot.py study out/paper
