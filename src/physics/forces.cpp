@@ -5,6 +5,13 @@
 #include <numbers>
 
 namespace bubbledem::forces {
+namespace {
+
+// exp(-x) is 0 and expm1(-2x) is -1 in double precision for every x above this (the smallest
+// subnormal is e^-744.4).
+constexpr double kExpUnderflowArgument = 746;
+
+}  // namespace
 
 double gravity_z_N(double R, double rho_p, double g) {
   return -4.0 / 3.0 * std::numbers::pi * R * R * R * rho_p * g;
@@ -30,8 +37,11 @@ double van_der_waals_N(double A, double R_star, double h_s) {
 
 double double_layer_N(double eps_r, double R_star, double kappa, double psi_p, double psi_b,
                       double h_s) {
-  double e1 = std::exp(-kappa * h_s), e2 = e1 * e1;
-  double denom = -std::expm1(-2 * kappa * h_s);  // 1 - e^{-2 kappa h}, accurate for small h
+  // Beyond kappa h = 746, e^{-kappa h} underflows to 0 and 1 - e^{-2 kappa h} rounds to 1: the
+  // values exp and expm1 return there, without calling them (a clump's far pebbles).
+  const bool underflows = kappa * h_s > kExpUnderflowArgument;
+  double e1 = underflows ? 0.0 : std::exp(-kappa * h_s), e2 = e1 * e1;
+  double denom = underflows ? 1.0 : -std::expm1(-2 * kappa * h_s);  // 1 - e^{-2 kappa h}
   double p_prime = -2 * kappa * e1 / denom;
   double q_prime = 2 * kappa * e2 / denom;
   return -std::numbers::pi * kVacuumPermittivity_F_m * eps_r * R_star *
