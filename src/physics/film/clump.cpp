@@ -43,13 +43,22 @@ struct ClumpWorkspace final : FilmWorkspace {
   std::vector<double> alpha_old;  // their alpha_i before the step (update_films)
 };
 
+// What a step needs of a pebble beyond its centre and radius, computed once per case.
+struct PebbleConstants {
+  double centre_norm = 0;  // |c_i| in the body frame (the search's bound)
+  double R_star = 0;       // r_i R_b / (r_i + R_b)
+};
+
 class ClumpFilm final : public FilmLaw {
  public:
-  ClumpFilm(std::vector<Pebble> pebbles, double viscosity_Pa_s)
-      : pebbles_(std::move(pebbles)), pebble_drag_body_(pebble_drag(pebbles_, viscosity_Pa_s)) {
+  ClumpFilm(std::vector<Pebble> pebbles, double viscosity_Pa_s, double bubble_radius_m)
+      : pebbles_(std::move(pebbles)), pebble_drag_body_(pebble_drag(pebbles_, viscosity_Pa_s)),
+        bubble_radius_m_(bubble_radius_m) {
     std::stable_sort(pebbles_.begin(), pebbles_.end(), [](const Pebble& a, const Pebble& b) {
       return a.centre.norm() + a.radius > b.centre.norm() + b.radius;
     });
+    for (const Pebble& b : pebbles_)
+      constants_.push_back({b.centre.norm(), R_star_of(b.radius, bubble_radius_m)});
   }
   const char* name() const override { return "clump"; }
 
@@ -90,8 +99,15 @@ class ClumpFilm final : public FilmLaw {
 
  private:
   std::vector<Pebble> pebbles_;
+  std::vector<PebbleConstants> constants_;  // per pebble, in pebbles_' order
 
   Mat6 pebble_drag_body_;  // clump.drag = "pebble": the drag matrix in the body frame
+  double bubble_radius_m_;  // the R_b of constants_' R*_i
+
+  static double R_star_of(double r, double R_b) { return r * R_b / (r + R_b); }
+  double R_star(int i, double R_b) const {
+    return R_b == bubble_radius_m_ ? constants_[i].R_star : R_star_of(pebbles_[i].radius, R_b);
+  }
 
   static Eigen::Matrix3d skew(const Eigen::Vector3d& v) {
     Eigen::Matrix3d k;
@@ -114,14 +130,21 @@ class ClumpFilm final : public FilmLaw {
     return C;
   }
 
-  PebbleContact contact_of(int i, const Eigen::Vector3d& x, const Eigen::Matrix3d& R,
-                           double R_b) const {
+  // A pebble's gap and centre; the normal (a division) is contact_of's, for the pebbles kept.
+  PebbleContact gap_of(int i, const Eigen::Vector3d& x, const Eigen::Matrix3d& R, double R_b,
+                       double& distance) const {
     PebbleContact k;
     k.index = i;
     k.centre = x + R * pebbles_[i].centre;
-    const double r = k.centre.norm();
-    k.normal = k.centre / r;
-    k.h_m = r - R_b - pebbles_[i].radius;
+    distance = k.centre.norm();
+    k.h_m = distance - R_b - pebbles_[i].radius;
+    return k;
+  }
+  PebbleContact contact_of(int i, const Eigen::Vector3d& x, const Eigen::Matrix3d& R,
+                           double R_b) const {
+    double distance = 0;
+    PebbleContact k = gap_of(i, x, R, R_b, distance);
+    k.normal = k.centre / distance;
     return k;
   }
 
@@ -135,12 +158,15 @@ class ClumpFilm final : public FilmLaw {
     int closest = 0;
     double h_closest = std::numeric_limits<double>::infinity();
     for (int i = 0; i < static_cast<int>(pebbles_.size()); ++i) {
-      const double bound = o - pebbles_[i].centre.norm() - pebbles_[i].radius - R_b;
+      const double bound = o - constants_[i].centre_norm - pebbles_[i].radius - R_b;
       // No later pebble (sorted) can be within h_L or nearer than the nearest found.
       if (bound >= std::max(h_L, h_closest)) break;
-      PebbleContact k = contact_of(i, x, R, R_b);
+      double distance = 0;
+      PebbleContact k = gap_of(i, x, R, R_b, distance);
       if (k.h_m < h_closest) h_closest = k.h_m, closest = i;
-      if (k.h_m < h_L) w.contacts.push_back(k);
+      if (!(k.h_m < h_L)) continue;
+      k.normal = k.centre / distance;
+      w.contacts.push_back(k);
     }
     auto at = std::find_if(w.contacts.begin(), w.contacts.end(),
                            [&](const PebbleContact& k) { return k.index == closest; });
@@ -188,10 +214,15 @@ class ClumpFilm final : public FilmLaw {
   }
 
   void add_pebble_rows(const FilmContext& c, FilmWorkspace* workspace, ForceAssembly& a) const {
-    ClumpWorkspace local;
-    auto* w = workspace ? static_cast<ClumpWorkspace*>(workspace) : &local;
+    if (!workspace) {  // a caller without the trajectory's workspace: a fresh one
+      ClumpWorkspace local;
+      local.films.resize(pebbles_.size());
+      return add_pebble_rows(c, &local, a);
+    }
+    auto* w = static_cast<ClumpWorkspace*>(workspace);
     if (w->films.empty()) w->films.resize(pebbles_.size());
     measure(c.m, c.s.x, c.rotation, *w);
+    a.rows.reserve(a.rows.size() + w->contacts.size());
     const Eigen::Vector3d& n_ref = w->contacts.front().normal;
     const double R_b = c.m.params.bubble_radius_m;
     const bool per_pebble = c.m.params.clump_capillary == ClumpCapillary::pebble;
@@ -201,7 +232,7 @@ class ClumpFilm final : public FilmLaw {
       const Eigen::Vector3d point = k.centre - r * k.normal;
       const FilmContext pebble{c.m, c.s, c.rotation, c.gap, f};
       if (!f.attached) {
-        const double R_star = r * R_b / (r + R_b);
+        const double R_star = this->R_star(k.index, R_b);
         add_sphere_film_row(pebble, {point, k.normal, k.h_m, R_star}, a, R_star, along, true);
       } else if (f.alpha_rad > 0 || per_pebble) {
         add_attached_row(pebble, point, k.normal, k.h_m, per_pebble ? r : c.m.derived.R, f, a,
@@ -217,7 +248,8 @@ std::shared_ptr<const FilmLaw> make_clump_film(const Params& p, const Shape& sha
   std::vector<Pebble> pebbles = geometry::clump_pebbles(p, shape);
   if (pebbles.empty())
     throw InputError(fmt::format("film.model = \"clump\": shape '{}' gave no pebbles", shape.name));
-  return std::make_shared<const ClumpFilm>(std::move(pebbles), p.viscosity_Pa_s);
+  return std::make_shared<const ClumpFilm>(std::move(pebbles), p.viscosity_Pa_s,
+                                           p.bubble_radius_m);
 }
 
 }  // namespace bubbledem
