@@ -40,7 +40,7 @@ void add_attached_row(const FilmContext& c, const Eigen::Vector3d& point,
                       bool sums_normals) {
   const Params& p = c.m.params;
   const Derived& d = c.m.derived;
-  ContactRow row = ContactRow::at_point(point, normal, c.s.x, h_m, film);
+  ContactRow& row = a.rows.emplace_back(ContactRow::at_point(point, normal, c.s.x, h_m, film));
   row.along_reference = along_reference;
   RowBuilder b(p, a, row, c.s.x);
   b.sums_normals = sums_normals;
@@ -54,7 +54,6 @@ void add_attached_row(const FilmContext& c, const Eigen::Vector3d& point,
                                                          p.liquid_density_kg_m3, p.gravity_m_s2,
                                                          H, alpha));
   b.damping(Force::contact, c.m.contact_line_law->damping_N_s_m(p, d, radius_m, alpha));
-  a.rows.push_back(row);
 }
 
 void RowBuilder::contact_spring_dashpot(double h_m, double eta_N_s_m) {

@@ -17,7 +17,8 @@ void add_sphere_film_row(const FilmContext& c, const SphereContact& k, ForceAsse
   const Params& p = c.m.params;
   const Derived& d = c.m.derived;
   const double h = k.h_m, h_s = std::max(h, p.surface_force_cutoff_m);
-  ContactRow row = ContactRow::at_point(k.point, k.normal, c.s.x, h, c.film);
+  // Built in place at the end of the rows (a clump appends hundreds a step).
+  ContactRow& row = a.rows.emplace_back(ContactRow::at_point(k.point, k.normal, c.s.x, h, c.film));
   row.radius_m = lubrication_radius_m;
   row.along_reference = along_reference;
   RowBuilder b(p, a, row, c.s.x);
@@ -39,7 +40,6 @@ void add_sphere_film_row(const FilmContext& c, const SphereContact& k, ForceAsse
                                 (p.on(Force::hydrophobic) ? 2 * std::abs(hyd) / h : 0) +
                                 (p.on(Force::double_layer) ? 2 * d.kappa_1_m * std::abs(edl) : 0);
   b.contact_spring_dashpot(h, d.eta_N_s_m);
-  a.rows.push_back(row);
 }
 
 void add_sphere_film_row(const FilmContext& c, ForceAssembly& a, double lubrication_radius_m) {
