@@ -27,11 +27,18 @@ double adaptive_dt(const Params& p, const Derived& d, const ForceAssembly& a, co
     limit(p.gap_fraction * std::max(target, 0.01 * d.h_crit), -v_n);
   }
   if (attached) limit(p.max_alpha_change_rad, std::abs(alpha_rate_rad_s));
+  // Each stiff row's limit 0.1 max(c_n / k, sqrt(m / k)) is at least 0.1 sqrt(m / k): a row
+  // whose 0.1 sqrt(m / k) does not undercut dt cannot lower it, and its c_n is not needed.
+  Mat6 C_total;
+  bool summed = false;
   for (const ContactRow& row : a.rows) {
     const double k = row.surface_stiffness_N_m;
     if (!row.tracks_gap || !(k > 0)) continue;
-    double c_n = row.J * (a.C + a.C_drag) * row.J.transpose();
-    dt = std::min(dt, 0.1 * std::max(c_n / k, std::sqrt(d.mass_kg / k)));
+    const double inertial = std::sqrt(d.mass_kg / k);
+    if (0.1 * inertial >= dt) continue;
+    if (!summed) C_total = a.C + a.C_drag, summed = true;
+    double c_n = row.J * C_total * row.J.transpose();
+    dt = std::min(dt, 0.1 * std::max(c_n / k, inertial));
   }
   return dt;
 }
