@@ -78,6 +78,19 @@ TEST_CASE("double layer is -dV/dh of the constant-potential HHF energy", "[force
     CHECK(double_layer_N(eps_r, R_star, kappa, psi_p, psi_b, 200e-9) > 0);
     CHECK(double_layer_N(eps_r, R_star, kappa, -psi_p, psi_b, 200e-9) < 0);
   }
+  SECTION("far out, where the exponentials underflow: the formula's own value, -0") {
+    for (double kh : {700.0, 745.0, 746.0, 746.5, 800.0, 5000.0, 1e6}) {
+      const double h = kh / kappa;
+      const double e1 = std::exp(-kappa * h), e2 = e1 * e1, denom = -std::expm1(-2 * kappa * h);
+      const double formula = -std::numbers::pi * kVacuumPermittivity_F_m * eps_r * R_star *
+                             (2 * psi_p * psi_b * (-2 * kappa * e1 / denom) +
+                              (psi_p * psi_p + psi_b * psi_b) * (2 * kappa * e2 / denom));
+      const double got = double_layer_N(eps_r, R_star, kappa, psi_p, psi_b, h);
+      CHECK(got == Approx(formula).epsilon(1e-12).margin(0));
+      CHECK(std::signbit(got) == std::signbit(formula));
+      if (kh >= 746) CHECK((got == 0 && std::signbit(got)));
+    }
+  }
 }
 
 TEST_CASE("contact spring k delta only while overlapping", "[forces]") {
