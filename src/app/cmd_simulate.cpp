@@ -90,6 +90,7 @@ void register_simulate_command(CLI::App& app) {
     if (*phi_deg) check_collision_angle_deg(**phi_deg, "--collision-angle-deg");
     const Model m = compile(p, shape);
     RunSpec spec = run_spec(p);
+    spec.offset_prefix_rows = true;
     std::optional<SettledStart> start;
     if (*phi_deg) {
       start = settle_freely(m);

@@ -32,14 +32,14 @@ class OutcomeGrid {
   long k_max() const { return k_max_; }
   const GridRun& run(long k);
   bool captured(long k) { return run(k).captured; }
-  // The trajectory at x(k) again, to E or to rest, for phi and tau.
+  // The trajectory at x(k) again, to E or to rest, for phi and tau; its rows are kept.
   TrajectoryResult rerun(long k, StopAt to);
   const std::map<long, GridRun>& runs() const { return runs_; }
   int trajectories() const { return trajectories_; }
   long steps() const { return steps_; }
 
  private:
-  TrajectoryResult simulate(long k, StopAt to);
+  TrajectoryResult simulate(long k, StopAt to, bool kept);  // kept: RunSpec::offset_prefix_rows
 
   const Model& m_;
   StopAt stop_;

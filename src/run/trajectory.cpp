@@ -79,6 +79,21 @@ void decimate(std::vector<Sample>& out, const Sample& s, double interval, double
   next = next_sample_time_s(s.t_s, interval);
 }
 
+// The gap and every force's normal component of rows moved from the shared prefix to this
+// run's offset, at each row's own state (a probe State of its own, so that the run's GJK is
+// untouched). The prefix ends beyond h_L: gravity, buoyancy and drag are the only forces.
+void remeasure(const Model& m, const Eigen::Vector3d& release, std::vector<Sample>& rows) {
+  State probe = initial_state(m, release);
+  for (Sample& s : rows) {
+    restart(m, probe, s.t_s, 0, {s.x, s.v, s.omega}, s.q);
+    const StepWork w = begin_step(m, probe);
+    Vec6 u;
+    u << s.v, s.omega;
+    s.h_m = probe.gap.h_m;
+    s.normal_N = normal_components(w.a, u, probe.gap.n, m.derived, m.params);
+  }
+}
+
 // The state at the start of a run: at release, or the shared prefix moved to (x0, y0).
 State start_state(const Model& m, const RunSpec& spec, const SettledStart* start,
                   TrajectoryResult& r, StageDetector& det) {
@@ -94,6 +109,7 @@ State start_state(const Model& m, const RunSpec& spec, const SettledStart* start
   }
   Eigen::Vector3d shift(spec.x0_m, spec.y0_m, 0);
   for (Sample s : start->samples) r.samples.push_back((s.x += shift, s));
+  if (spec.offset_prefix_rows && shift != Eigen::Vector3d::Zero()) remeasure(m, x0, r.samples);
   Sample last = start->last;
   last.x += shift;
   restart(m, st, last.t_s, start->steps, {last.x, last.v, last.omega}, last.q);

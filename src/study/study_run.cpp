@@ -28,6 +28,7 @@ nlohmann::json run_collision(const Study& s, size_t k, const std::string& out) {
   OffsetForAngle f = find_offset_for_angle(m, run.collision_angle_deg, start);
   RunSpec spec = run_spec(p);
   spec.x0_m = f.x0_m;
+  spec.offset_prefix_rows = true;
   TrajectoryResult r = run_trajectory(m, spec, nullptr, &start);
   r.wall_time_s = 0;  // output files must not depend on timing
   io::write_run(r, out + "/" + collision_dir(run));  // with its last good state, if it failed

@@ -30,6 +30,10 @@ struct RunSpec {
   std::optional<double> z0_m;
   // The velocity at release (a swarm's particle); empty: at rest, or with the liquid.
   std::optional<Eigen::Vector3d> v0_m_s;
+  // A run whose rows are kept (written, returned): the rows it takes from a shared prefix get
+  // the gap and the forces' normal components at its own offset (the prefix's are x0 = 0's).
+  // A search's outcome runs leave them, to save the work.
+  bool offset_prefix_rows = false;
 };
 RunSpec run_spec(const Params& p);  // the experiment's own
 // A release offset and a stop rule, released at the experiment's height and velocity.
