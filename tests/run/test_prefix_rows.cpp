@@ -15,6 +15,7 @@ using namespace bubbledem;
 namespace {
 
 size_t idx(Force f) { return static_cast<size_t>(f); }
+double weight_N(const Model& m) { return m.derived.mass_kg * m.params.gravity_m_s2; }
 
 // The rows of r above the prefix's end, z > R_b + h_L + 2 R_circ, but the release row.
 std::vector<Sample> prefix_rows(const Model& m, const TrajectoryResult& r) {
@@ -24,20 +25,36 @@ std::vector<Sample> prefix_rows(const Model& m, const TrajectoryResult& r) {
   return out;
 }
 
+// The prefix rows of the run from x0 to D: from the shared prefix (start), measured at the
+// offset or not, or released at x0 itself (no start).
+std::vector<Sample> rows_of(const Model& m, double x0_m, const SettledStart* start, bool offset) {
+  RunSpec spec = run_spec_at(x0_m, 0, StopAt::rupture);
+  spec.offset_prefix_rows = offset;
+  std::vector<Sample> rows = prefix_rows(m, run_trajectory(m, spec, nullptr, start));
+  REQUIRE(rows.size() > 100);
+  return rows;
+}
+
+// A shape's model at the defaults, and its shared prefix.
+struct Settled {
+  explicit Settled(const char* shape)
+      : p(test::params_with({})), m(compile(p, resolve_shape(shape, p.particle_diameter_m))),
+        start(settle_freely(m)) {}
+  Params p;
+  Model m;
+  SettledStart start;
+};
+
 }  // namespace
 
 TEST_CASE("a kept run's rows from the shared prefix: the sphere's gap |x| - R_b - R and the "
           "normal components of its weight and drag at its own offset",
           "[run]") {
-  Params p = test::params_with({});
-  Model m = compile(p, resolve_shape("sphere", p.particle_diameter_m));
-  const SettledStart start = settle_freely(m);
-  RunSpec spec = run_spec_at(344e-6, 0, StopAt::rupture);
-  spec.offset_prefix_rows = true;
-  const TrajectoryResult r = run_trajectory(m, spec, nullptr, &start);
-  const std::vector<Sample> rows = prefix_rows(m, r);
-  REQUIRE(rows.size() > 100);
-  const double R = m.derived.R, weight = m.derived.mass_kg * p.gravity_m_s2;
+  const Settled c("sphere");
+  const Params& p = c.p;
+  const Model& m = c.m;
+  const std::vector<Sample> rows = rows_of(m, 344e-6, &c.start, true);
+  const double R = m.derived.R, weight = weight_N(m);
   const double stokes = 6 * std::numbers::pi * p.viscosity_Pa_s * R;
   for (const Sample& s : rows) {
     const Eigen::Vector3d n = s.x.normalized();
@@ -46,8 +63,7 @@ TEST_CASE("a kept run's rows from the shared prefix: the sphere's gap |x| - R_b 
     CHECK(s.normal_N[idx(Force::drag)] == Approx(-stokes * n.dot(s.v)).epsilon(1e-6));
   }
   // A search's outcome run keeps the prefix's own (x0 = 0: a gap smaller by up to 35 % here).
-  spec.offset_prefix_rows = false;
-  const std::vector<Sample> plain = prefix_rows(m, run_trajectory(m, spec, nullptr, &start));
+  const std::vector<Sample> plain = rows_of(m, 344e-6, &c.start, false);
   REQUIRE(plain.size() == rows.size());
   CHECK(plain.back().h_m < 0.9 * rows.back().h_m);
 }
@@ -55,25 +71,19 @@ TEST_CASE("a kept run's rows from the shared prefix: the sphere's gap |x| - R_b 
 TEST_CASE("a kept run's rows from the shared prefix equal a run released at its offset, for a "
           "polyhedron",
           "[run]") {
-  Params p = test::params_with({});
-  Model m = compile(p, resolve_shape("irregular-e", p.particle_diameter_m));
-  const SettledStart start = settle_freely(m);
-  RunSpec spec = run_spec_at(250e-6, 0, StopAt::rupture);
-  spec.offset_prefix_rows = true;
-  const std::vector<Sample> rows = prefix_rows(m, run_trajectory(m, spec, nullptr, &start));
-  const std::vector<Sample> fresh = prefix_rows(m, run_trajectory(m, spec));
-  REQUIRE(rows.size() > 100);
+  const Settled c("irregular-e");
+  const std::vector<Sample> rows = rows_of(c.m, 250e-6, &c.start, true);
+  const std::vector<Sample> fresh = rows_of(c.m, 250e-6, nullptr, true);
   REQUIRE(fresh.size() == rows.size());
   // Not to the bit: the runs' steps round differently (their times differ by ~1e-8), a step's
   // forces act along its start's normal, and the run released off the axis drifts sideways
   // by ~1e-5 of its speed (the steps about the bubble centre); the prefix's own rows, before
   // they were remeasured, were 30 % off here in the gap.
-  const double weight = m.derived.mass_kg * p.gravity_m_s2;
   for (size_t i = 0; i < rows.size(); ++i) {
     CAPTURE(i);
     REQUIRE(rows[i].t_s == Approx(fresh[i].t_s).epsilon(1e-6));
     CHECK(rows[i].h_m == Approx(fresh[i].h_m).epsilon(1e-5));
     for (Force f : {Force::gravity, Force::buoyancy, Force::drag})
-      CHECK(std::abs(rows[i].normal_N[idx(f)] - fresh[i].normal_N[idx(f)]) / weight == Approx(0).margin(1e-4));
+      CHECK(std::abs(rows[i].normal_N[idx(f)] - fresh[i].normal_N[idx(f)]) / weight_N(c.m) == Approx(0).margin(1e-4));
   }
 }
