@@ -9,8 +9,9 @@
 
 namespace bubbledem {
 
-// The force laws of docs/model.md section 3, in its order; each can be switched off. kForces
-// below is their table: every list of forces (config keys, CSV columns, defaults) comes from it.
+// The force laws of docs/model.md section 3, in its order, then the flow's Maxey-Riley forces
+// (docs/flow.md, "Forces in a flow"); each can be switched off. kForces below is their table:
+// every list of forces (config keys, CSV columns, defaults) comes from it.
 enum class Force {
   gravity,
   buoyancy,
@@ -22,6 +23,8 @@ enum class Force {
   contact,
   capillary,
   pressure,
+  fluid_acceleration,  // the undisturbed flow's force m_f Du/Dt
+  added_mass,          // C_A m_f (Du/Dt - dv/dt), C_A = 1/2
   count
 };
 
@@ -30,6 +33,9 @@ struct ForceInfo {
   const char* name;  // forces.<name> in a config; trajectory.csv's F_<name>_<unit>
   bool on_by_default;
   const char* unit;  // of its column (its normal component)
+  // On by default only in a flow (flow.model other than "quiescent", where the paper's model
+  // has no such force); given explicitly, the switch holds in any flow model.
+  bool only_in_flow_by_default = false;
 };
 
 inline constexpr ForceInfo kForces[] = {
@@ -43,6 +49,8 @@ inline constexpr ForceInfo kForces[] = {
     {Force::contact, "contact", true, "N"},
     {Force::capillary, "capillary", true, "N"},
     {Force::pressure, "pressure", true, "N"},
+    {Force::fluid_acceleration, "fluid_acceleration", true, "N", true},
+    {Force::added_mass, "added_mass", true, "N", true},
 };
 constexpr int kForceCount = static_cast<int>(std::size(kForces));
 static_assert(kForceCount == static_cast<int>(Force::count), "kForces: one row per Force");
@@ -207,14 +215,35 @@ struct Params {
   double collision_angle_tolerance_deg = 0.01;  // simulate --collision-angle-deg
 
   std::array<bool, kForceCount> forces_on = default_forces_on();
-  bool on(Force f) const { return forces_on[static_cast<int>(f)]; }
+  // Which forces.* switches were given (a file, --set, by hand): a force that is on by default
+  // only in a flow is off under "quiescent" unless its switch was given.
+  std::array<bool, kForceCount> forces_given{};
+  bool on(Force f) const {
+    const int i = static_cast<int>(f);
+    return forces_on[i] && (!kForces[i].only_in_flow_by_default || forces_given[i] ||
+                            flow_model != FlowModel::quiescent);
+  }
+  // Sets a switch as a config file does.
+  void set_force(Force f, bool on) {
+    forces_on[static_cast<int>(f)] = on;
+    forces_given[static_cast<int>(f)] = true;
+  }
 };
+
+// A sphere's added-mass coefficient C_A (Maxey & Riley 1983; docs/flow.md), also used for a
+// polyhedron's volume-equivalent sphere.
+inline constexpr double kAddedMassCoefficient = 0.5;
 
 // Derived quantities every part of the model uses; computed once from Params.
 struct Derived {
   double R = 0;            // particle equivalent radius
   double R_star = 0;       // R R_b / (R + R_b)
   double mass_kg = 0;
+  // The liquid displaced, rho_l V (the volume-equivalent sphere's), and the added mass C_A m_f
+  // with C_A = 1/2 (the sphere's; for a polyhedron its volume-equivalent sphere's), 0 with
+  // forces.added_mass off (docs/flow.md).
+  double fluid_mass_kg = 0;
+  double added_mass_kg = 0;
   double h_L = 0;          // lubrication range
   double h_crit = 0;       // film rupture thickness
   double kappa_1_m = 0;    // inverse Debye length

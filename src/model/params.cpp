@@ -53,6 +53,8 @@ Derived derive(const Params& p, double R) {
   d.R = R;
   d.R_star = R * p.bubble_radius_m / (R + p.bubble_radius_m);
   d.mass_kg = 4.0 / 3.0 * std::numbers::pi * R * R * R * p.particle_density_kg_m3;
+  d.fluid_mass_kg = 4.0 / 3.0 * std::numbers::pi * R * R * R * p.liquid_density_kg_m3;
+  d.added_mass_kg = p.on(Force::added_mass) ? kAddedMassCoefficient * d.fluid_mass_kg : 0;
   d.h_L = p.lubrication_range_diameters * 2 * R;
   d.h_crit = p.critical_thickness_m ? *p.critical_thickness_m
                                     : schulze_critical_thickness_m(p.contact_angle_rad);

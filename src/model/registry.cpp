@@ -20,13 +20,16 @@ using namespace build_keys;
 Key force_switch(Force f) {
   std::string name = std::string("forces.") + force_name(f);
   int i = static_cast<int>(f);
-  Key k{name, "", "true | false", std::string("apply the ") + force_name(f) + " force",
+  const bool in_flow = kForces[i].only_in_flow_by_default;
+  Key k{name, "", "true | false",
+        std::string("apply the ") + force_name(f) + " force" +
+            (in_flow ? " (default: true in a flow, false under flow.model = \"quiescent\")" : ""),
         nullptr, nullptr, nullptr};
   k.read = [=](Params& p, const toml::node& n, const InputSource& where) {
     if (!n.is_boolean()) bad(where, name, "expected true or false");
-    p.forces_on[i] = *n.value<bool>();
+    p.set_force(f, *n.value<bool>());
   };
-  k.write = [=](const Params& p) { return nlohmann::json(p.forces_on[i]); };
+  k.write = [=](const Params& p) { return nlohmann::json(p.on(f)); };
   k.check = [](const Params&, const InputSource&) {};  // a bool: nothing to check
   return k;
 }

@@ -47,6 +47,10 @@ FlowLocal AnalyticFlow::at(double r, double theta) const {
   out.u_r = -c * fr / (r * r);
   out.u_theta = s * df(r) / (2 * r);
   out.vorticity_phi = s / (2 * r) * (d2f(r) - 2 * fr / (r * r));
+  out.du_r_dr = -c * (df(r) / (r * r) - 2 * fr / (r * r * r));
+  out.du_r_dtheta = s * fr / (r * r);
+  out.du_theta_dr = s * (d2f(r) / (2 * r) - df(r) / (2 * r * r));
+  out.du_theta_dtheta = c * df(r) / (2 * r);
   return out;
 }
 
@@ -155,6 +159,8 @@ LiquidMotion liquid_motion(const AxisymmetricFlow& flow, double U, double R_b,
   m.velocity_m_s = U * (l.u_r * e_r + l.u_theta * e_theta);
   m.spin_rad_s = 0.5 * U / R_b * l.vorticity_phi * e_r.cross(e_theta);
   m.psi_m3_s = U * R_b * R_b * l.psi;
+  const FlowAcceleration acc = convective_acceleration(l, d / R_b);
+  m.acceleration_m_s2 = U * U / R_b * (acc.a_r * e_r + acc.a_theta * e_theta);
   return m;
 }
 

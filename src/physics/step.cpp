@@ -11,6 +11,7 @@
 #include "bubbledem/error.hpp"
 #include "bubbledem/physics/flow_fields.hpp"
 #include "physics/film/film_law.hpp"
+#include "physics/flow_inertia.hpp"
 #include "physics/gap_query.hpp"
 #include "physics/step_control.hpp"
 
@@ -32,9 +33,12 @@ void set_velocity(State& s, const Vec6& u) {
   s.omega_rad_s = to_bt(u.tail<3>());
 }
 
+// The translational inertia: the particle's mass plus the added mass (0 without it).
+double inertial_mass_kg(const Model& m) { return m.derived.mass_kg + m.derived.added_mass_kg; }
+
 Mat6 mass_matrix(const Model& m, const Eigen::Matrix3d& R) {
   Mat6 M = Mat6::Zero();
-  M.topLeftCorner<3, 3>() = m.derived.mass_kg * Eigen::Matrix3d::Identity();
+  M.topLeftCorner<3, 3>() = inertial_mass_kg(m) * Eigen::Matrix3d::Identity();
   M.bottomRightCorner<3, 3>() = R * m.inertia_local_kg_m2.asDiagonal() * R.transpose();
   return M;
 }
@@ -78,27 +82,35 @@ void advance_about_bubble(Eigen::Vector3d& x, Eigen::Vector3d& v_new,
   x = r_new * e;
 }
 
+LiquidMotion liquid_motion_at(const Model& m, const Eigen::Vector3d& x) {
+  return liquid_motion(*m.flow, m.rise_velocity_m_s, m.params.bubble_radius_m, x);
+}
+
 // The liquid's velocity and half its vorticity at the centre (flow.model), as (u, omega).
-Vec6 liquid_at(const Model& m, const Eigen::Vector3d& x) {
-  LiquidMotion l = liquid_motion(*m.flow, m.rise_velocity_m_s, m.params.bubble_radius_m, x);
+Vec6 liquid_at(const LiquidMotion& l) {
   Vec6 out;
   out << l.velocity_m_s, l.spin_rad_s;
   return out;
 }
 
 // Stage "forces": every law at the start of the step, Euler's gyroscopic torque
-// -omega x (I omega) (explicit) and the fictitious forces of the motion about the bubble.
+// -omega x (I omega) (explicit) and the fictitious forces of the motion about the bubble (on
+// the inertial mass, the added mass included). In a flow, the liquid's inertia
+// (flow_inertia.hpp).
 ForceAssembly stage_forces(const Model& m, State& s, const ParticleState& p,
                            const Eigen::Matrix3d& R, const Mat6& M) {
   ForceAssembly a =
       assemble_forces(m, p, R, s.gap, s.film, s.film_workspace.get());
   if (m.flow) {  // the drag -C_drag (u - liquid): its liquid part is explicit (docs/flow.md)
-    a.liquid = liquid_at(m, p.x);
+    const LiquidMotion l = liquid_motion_at(m, p.x);
+    a.liquid = liquid_at(l);
     a.F += a.C_drag * a.liquid;
+    add_flow_inertia(m.params, m.derived, l.acceleration_m_s2, s.gap.n, a);
   }
   Eigen::Vector3d Iw = M.bottomRightCorner<3, 3>() * p.omega;
   a.F.tail<3>() -= p.omega.cross(Iw);
-  a.F.head<3>() += spherical_frame_force(p.x, p.v, m.derived.mass_kg);
+  a.frame_force = spherical_frame_force(p.x, p.v, inertial_mass_kg(m));
+  a.F.head<3>() += a.frame_force;
   return a;
 }
 
@@ -126,6 +138,12 @@ Vec6 stage_velocity(const Model& m, State& s, StepWork& w, double dt) {
   Vec6 u_new = A.llt().solve((w.M - 0.5 * dt * a.C_drag) * w.u + dt * F);
   check_finite(s, u_new, "velocity");
   s.normal_N = normal_components(a, u_new, s.gap.n, m.derived, m.params);
+  if (m.params.on(Force::added_mass)) {  // dv/dt in the world frame: the frame force undone
+    const Eigen::Vector3d dv_dt =
+        (u_new.head<3>() - w.u.head<3>()) / dt - a.frame_force / inertial_mass_kg(m);
+    s.normal_N[static_cast<int>(Force::added_mass)] =
+        added_mass_normal_N(m.derived, a, dv_dt, s.gap.n);
+  }
   return u_new;
 }
 
@@ -195,7 +213,7 @@ State initial_state(const Model& m, const Eigen::Vector3d& x0) {
   s.pose = pose_of(m.release_orientation, x0);
   s.v_m_s = s.omega_rad_s = btVector3(0, 0, 0);
   if (m.flow) {  // moving with the liquid plus its settling velocity (docs/flow.md, "Release")
-    Vec6 u = liquid_at(m, x0);
+    Vec6 u = liquid_at(liquid_motion_at(m, x0));
     u(2) -= settling_speed_m_s(m.params, m.derived);
     set_velocity(s, u);
   }

@@ -5,7 +5,8 @@
 // psi = sin^2 g, u_r = -(2 cos g + sin g_theta) / r^2, u_theta = sin g_r / r, omega = sin w
 // need no division by sin theta. u_r = 0 on r = 1 exactly, and u_theta = 0 there for an
 // immobile surface. Between r_max^0.9 and r_max the field blends (C1 in ln r) into the uniform
-// stream psi = r^2 sin^2 / 2, omega = 0, which it is beyond r_max. docs/flow_solver.md.
+// stream psi = r^2 sin^2 / 2, omega = 0, which it is beyond r_max. The velocity's derivatives
+// (FlowLocal) are the interpolant's own, blend included. docs/flow_solver.md.
 #include <filesystem>
 #include <memory>
 #include <string>
@@ -30,7 +31,8 @@ class ComputedFlow : public AxisymmetricFlow {
     std::vector<double> f, fe, ft, fet;
   };
   struct Sample {
-    double f, fe, ft;  // value, d/deta, d/dtheta
+    double f, fe, ft;     // value, d/deta, d/dtheta
+    double fee, fet, ftt;  // the interpolant's second derivatives
   };
   Sample sample(const Field& field, double eta, double theta) const;
 

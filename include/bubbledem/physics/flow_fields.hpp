@@ -58,12 +58,14 @@ double rise_velocity_m_s(const Params& p);
 // with the forces that are on (0 with the drag off).
 double settling_speed_m_s(const Params& p, const Derived& d);
 
-// The liquid's velocity and half its vorticity (the rotation rate of a small fluid element)
-// at the world point x, for a bubble of radius R_b rising at U (z up, the bubble at the origin).
+// The liquid's velocity, half its vorticity (the rotation rate of a small fluid element) and
+// its acceleration at the world point x, for a bubble of radius R_b rising at U (z up, the bubble at the origin).
 struct LiquidMotion {
   Eigen::Vector3d velocity_m_s = Eigen::Vector3d::Zero();
   Eigen::Vector3d spin_rad_s = Eigen::Vector3d::Zero();  // 1/2 curl u
   double psi_m3_s = 0;                                   // the stream function, U R_b^2 psi
+  // Du/Dt = (u . grad) u: the steady field's acceleration following the liquid.
+  Eigen::Vector3d acceleration_m_s2 = Eigen::Vector3d::Zero();
 };
 LiquidMotion liquid_motion(const AxisymmetricFlow& flow, double U_m_s, double R_b_m,
                            const Eigen::Vector3d& x_m);

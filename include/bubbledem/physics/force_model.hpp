@@ -10,6 +10,7 @@
 // matrix C = sum c J^T J, their springs (contact spring, capillary stiffness) into a
 // stiffness matrix K = sum k J^T J, and the step is
 //   (M + dt C + dt/2 C_drag + dt^2 K) u' = (M - dt/2 C_drag) u + dt F
+// (in a flow, M's translational block carries the added mass C_A m_f: flow_inertia.hpp)
 // stable for any dt however stiff lubrication gets (docs/model.md section 8: its relaxation
 // time is ~2e-8 s at h = 0.5 nm; implicit Euler damps it without ringing), and second order in
 // the Stokes relaxation (time m / 6 pi mu R = 1.8 ms) that sets the accuracy of settling and
@@ -76,6 +77,10 @@ struct ForceAssembly {
   // The liquid's velocity and half its vorticity at the centre of mass (flow.model): the drag
   // acts on u - liquid (docs/flow.md). Zero in quiescent liquid.
   Vec6 liquid = Vec6::Zero();
+  // The liquid's acceleration Du/Dt at the centre of mass (flow_inertia.hpp) and the fictitious
+  // force of the motion about the bubble (step.cpp): what the added mass's column needs.
+  Eigen::Vector3d liquid_acceleration = Eigen::Vector3d::Zero();
+  Eigen::Vector3d frame_force = Eigen::Vector3d::Zero();
   // C_drag is the volume-equivalent sphere's (its normal component 6 pi mu R v_n); false: a
   // law's own (the clump's pebbles), its normal component taken from C_drag.
   bool sphere_drag = true;

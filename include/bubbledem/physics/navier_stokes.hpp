@@ -38,6 +38,7 @@ struct NsGrid {
   double deta() const { return 1.0 / (n_r - 1); }
   double xi(double eta) const;         // ln r
   double dxi_deta(double eta) const;   // d xi / d eta
+  double d2xi_deta2() const;           // d^2 xi / d eta^2 (a constant)
   double eta_of_r(double r) const;     // the inverse, for r in [1, r_max]
 };
 // Throws InputError when a size is below 20 or above 2000, r_max is not in [5, 1000] or beta

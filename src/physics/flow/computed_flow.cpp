@@ -36,15 +36,35 @@ std::vector<double> divide_by_sine(const NsSolution& s, const std::vector<double
   return out;
 }
 
-// 1D cubic Hermite basis at t in [0, 1]: value weights (h00, h10, h01, h11) and derivatives.
+// 1D cubic Hermite basis at t in [0, 1]: value weights (h00, h10, h01, h11), their first and
+// second derivatives.
 struct Hermite {
-  double v[4], d[4];
+  double v[4], d[4], dd[4];
   explicit Hermite(double t) {
     const double t2 = t * t, t3 = t2 * t;
     v[0] = 2 * t3 - 3 * t2 + 1, v[1] = t3 - 2 * t2 + t, v[2] = -2 * t3 + 3 * t2, v[3] = t3 - t2;
     d[0] = 6 * t2 - 6 * t, d[1] = 3 * t2 - 4 * t + 1, d[2] = -6 * t2 + 6 * t, d[3] = 3 * t2 - 2 * t;
+    dd[0] = 12 * t - 6, dd[1] = 6 * t - 4, dd[2] = 6 - 12 * t, dd[3] = 6 * t - 2;
   }
 };
+
+// g = psi / sin^2 and its derivatives in (r, theta).
+struct StreamSample {
+  double g, g_r, g_t, g_rr, g_rt, g_tt;
+};
+
+// The velocity and its derivatives from g: u_r = -(2 cos g + sin g_t) / r^2,
+// u_theta = sin g_r / r (computed_flow.hpp).
+void velocity_from_stream(const StreamSample& s, double r, double theta, FlowLocal& out) {
+  const double sn = std::sin(theta), cs = std::cos(theta), r2 = r * r;
+  out.psi = sn * sn * s.g;
+  out.u_r = -(2 * cs * s.g + sn * s.g_t) / r2;
+  out.u_theta = sn * s.g_r / r;
+  out.du_r_dr = -(2 * cs * s.g_r + sn * s.g_rt) / r2 + 2 * (2 * cs * s.g + sn * s.g_t) / (r2 * r);
+  out.du_r_dtheta = -(-2 * sn * s.g + 3 * cs * s.g_t + sn * s.g_tt) / r2;
+  out.du_theta_dr = sn * (s.g_rr / r - s.g_r / r2);
+  out.du_theta_dtheta = (cs * s.g_r + sn * s.g_rt) / r;
+}
 
 }  // namespace
 
@@ -74,45 +94,59 @@ ComputedFlow::Sample ComputedFlow::sample(const Field& fd, double eta, double th
   const double pt = std::clamp(theta / solution_.dtheta(), 0.0, g.n_theta - 1.0);
   const int i = std::min(int(pe), g.n_r - 2), j = std::min(int(pt), g.n_theta - 2);
   const Hermite a(pe - i), b(pt - j);
-  Sample s{0, 0, 0};
+  Sample s{0, 0, 0, 0, 0, 0};
   for (int ci = 0; ci < 2; ++ci)
     for (int cj = 0; cj < 2; ++cj) {
       const std::size_t k = std::size_t(i + ci) * g.n_theta + (j + cj);
-      const double f = fd.f[k], fe = fd.fe[k], ft = fd.ft[k], fet = fd.fet[k];
-      const double av = a.v[2 * ci], ad = a.d[2 * ci], av1 = a.v[2 * ci + 1], ad1 = a.d[2 * ci + 1];
-      const double bv = b.v[2 * cj], bd = b.d[2 * cj], bv1 = b.v[2 * cj + 1], bd1 = b.d[2 * cj + 1];
-      s.f += f * av * bv + fe * av1 * bv + ft * av * bv1 + fet * av1 * bv1;
-      s.fe += f * ad * bv + fe * ad1 * bv + ft * ad * bv1 + fet * ad1 * bv1;
-      s.ft += f * av * bd + fe * av1 * bd + ft * av * bd1 + fet * av1 * bd1;
+      // the node's four values against the products of the two bases (or their derivatives)
+      const double node[4] = {fd.f[k], fd.fe[k], fd.ft[k], fd.fet[k]};
+      auto sum = [&](const double* A, const double* B) {
+        const double a0 = A[2 * ci], a1 = A[2 * ci + 1], b0 = B[2 * cj], b1 = B[2 * cj + 1];
+        return node[0] * a0 * b0 + node[1] * a1 * b0 + node[2] * a0 * b1 + node[3] * a1 * b1;
+      };
+      s.f += sum(a.v, b.v);
+      s.fe += sum(a.d, b.v);
+      s.ft += sum(a.v, b.d);
+      s.fee += sum(a.dd, b.v);
+      s.fet += sum(a.d, b.d);
+      s.ftt += sum(a.v, b.dd);
     }
-  s.fe /= g.deta();  // per unit eta, theta
-  s.ft /= solution_.dtheta();
+  const double he = g.deta(), ht = solution_.dtheta();  // per unit eta, theta
+  s.fe /= he, s.ft /= ht, s.fee /= he * he, s.fet /= he * ht, s.ftt /= ht * ht;
   return s;
 }
 
 FlowLocal ComputedFlow::at(double r, double theta) const {
   const NsGrid& grid = solution_.grid;
-  const double sn = std::sin(theta), cs = std::cos(theta);
   // the uniform stream: g = r^2 / 2, w = 0
-  double g = 0.5 * r * r, g_r = r, g_t = 0, w = 0;
+  StreamSample st{0.5 * r * r, r, 0, 1, 0, 0};
+  double w = 0;
   const double xi = std::log(std::max(r, 1.0)), xi_max = std::log(grid.r_max);
   if (xi < xi_max) {
     const double eta = grid.eta_of_r(std::max(r, 1.0));
     const Sample gs = sample(g_, eta, theta), ws = sample(w_, eta, theta);
-    const double gs_r = gs.fe / grid.dxi_deta(eta) / r;
-    // C1 blend into the uniform stream over xi in [0.9, 1] xi_max
-    const double t = std::clamp((xi / xi_max - 0.9) / 0.1, 0.0, 1.0);
-    const double wgt = t * t * (3 - 2 * t), dwgt_dr = 6 * t * (1 - t) / (0.1 * xi_max * r);
-    g_r = (1 - wgt) * gs_r + wgt * g_r + dwgt_dr * (g - gs.f);
-    g = (1 - wgt) * gs.f + wgt * g;
-    g_t = (1 - wgt) * gs.ft;
-    w = (1 - wgt) * ws.f;
+    // d/dr = (1 / (xi' r)) d/deta, xi' = dxi/deta
+    const double x1 = grid.dxi_deta(eta), x2 = grid.d2xi_deta2(), r2 = r * r;
+    const double gs_r = gs.fe / x1 / r;
+    const double gs_rr = gs.fee / (x1 * x1 * r2) - gs.fe * x2 / (x1 * x1 * x1 * r2) - gs.fe / (x1 * r2);
+    const double gs_rt = gs.fet / (x1 * r);
+    // C1 blend into the uniform stream over xi in [0.9, 1] xi_max: weight b(r)
+    const double t_raw = (xi / xi_max - 0.9) / 0.1, t = std::clamp(t_raw, 0.0, 1.0);
+    const double b = t * t * (3 - 2 * t), db = 6 * t * (1 - t) / (0.1 * xi_max * r);
+    const double dt_dr = t_raw > 0 && t_raw < 1 ? 1 / (0.1 * xi_max * r) : 0;
+    const double d2b = (6 - 12 * t) * dt_dr * dt_dr - db / r;
+    const StreamSample u = st;  // the uniform stream's
+    st.g = (1 - b) * gs.f + b * u.g;
+    st.g_r = (1 - b) * gs_r + b * u.g_r + db * (u.g - gs.f);
+    st.g_rr = (1 - b) * gs_rr + b * u.g_rr + 2 * db * (u.g_r - gs_r) + d2b * (u.g - gs.f);
+    st.g_t = (1 - b) * gs.ft;
+    st.g_rt = (1 - b) * gs_rt - db * gs.ft;
+    st.g_tt = (1 - b) * gs.ftt;
+    w = (1 - b) * ws.f;
   }
   FlowLocal out;
-  out.psi = sn * sn * g;
-  out.u_r = -(2 * cs * g + sn * g_t) / (r * r);
-  out.u_theta = sn * g_r / r;
-  out.vorticity_phi = sn * w;
+  velocity_from_stream(st, r, theta, out);
+  out.vorticity_phi = std::sin(theta) * w;
   return out;
 }
 

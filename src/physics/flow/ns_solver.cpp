@@ -47,6 +47,7 @@ void validate_ns_reynolds(double reynolds, const std::string& option) {
 
 double NsGrid::xi(double eta) const { return std::log(r_max) * (eta + beta * (eta * eta - eta)); }
 double NsGrid::dxi_deta(double eta) const { return std::log(r_max) * (1 + beta * (2 * eta - 1)); }
+double NsGrid::d2xi_deta2() const { return 2 * beta * std::log(r_max); }
 double NsGrid::eta_of_r(double r) const {
   const double q = std::log(r) / std::log(r_max);  // (1 - beta) eta + beta eta^2 = q
   if (beta < 1e-12) return q;
