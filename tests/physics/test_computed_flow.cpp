@@ -89,6 +89,35 @@ TEST_CASE("the computed flow is divergence-free, derived from psi and C1 across 
     }
 }
 
+TEST_CASE("the computed flow's velocity derivatives are those of its interpolant, blend "
+          "included, on both surfaces", "[navier_stokes][flow_inertia]") {
+  // Du/Dt (flow_field.hpp convective_acceleration) uses them: they must be the derivatives of
+  // the u the particle feels. Central differences inside a cell (away from its lines, where the
+  // interpolant's second derivatives jump), in r and in theta; r = 36, 45 lie in the blend into
+  // the uniform stream (r_max^0.9 = 33.8 to r_max = 50).
+  for (FlowSurface surface : {FlowSurface::immobile, FlowSurface::mobile}) {
+    const ComputedFlow& f = flow_at_re50(surface);
+    const double e = 1e-7;
+    for (double r : {1.013, 1.2, 2.71, 7.3, 36.0, 45.0})
+      for (double th : {0.031, 0.83, 1.57, 2.61, 3.11}) {
+        const FlowLocal c = f.at(r, th);
+        const FlowLocal rp = f.at(r + e, th), rm = f.at(r - e, th);
+        const FlowLocal tp = f.at(r, th + e), tm = f.at(r, th - e);
+        INFO("r " << r << ", theta " << th);
+        const double tol = 1e-5 * (1 + std::abs(c.u_r) + std::abs(c.u_theta));
+        CHECK(std::abs(c.du_r_dr - (rp.u_r - rm.u_r) / (2 * e)) < tol);
+        CHECK(std::abs(c.du_theta_dr - (rp.u_theta - rm.u_theta) / (2 * e)) < tol);
+        CHECK(std::abs(c.du_r_dtheta - (tp.u_r - tm.u_r) / (2 * e)) < tol);
+        CHECK(std::abs(c.du_theta_dtheta - (tp.u_theta - tm.u_theta) / (2 * e)) < tol);
+      }
+    // beyond r_max the uniform stream: u_r = -cos, u_theta = sin
+    const FlowLocal far = f.at(60, 0.7);
+    CHECK(far.du_r_dr == Approx(0).margin(1e-14));
+    CHECK(far.du_r_dtheta == Approx(std::sin(0.7)).epsilon(1e-12));
+    CHECK(far.du_theta_dtheta == Approx(std::cos(0.7)).epsilon(1e-12));
+  }
+}
+
 TEST_CASE("at Re = 1 the computed psi is the creeping flow's scaled by the drag ratio",
           "[navier_stokes]") {
   // Proudman & Pearson (1957): near the sphere psi = (1 + 3 Re/16) psi_Stokes + O(Re) terms

@@ -49,28 +49,56 @@ double f_of(FlowModel flow, double r) {
 
 }  // namespace
 
-TEST_CASE("efficiency: interception only, E_c = f(1 + R_p/R_b) for the stokes, hadamard and "
-          "potential flows within 2 %", "[flow][efficiency]") {
-  // Neutrally buoyant (no gravity), Stokes number tau U / R_b = 2 rho R^2 U / (9 mu R_b) =
-  // 4e-5 at U = 1 mm/s (at 10 mm/s the inertial drift, ~St R_b, costs potential flow 1.7 %:
-  // dE_c/dr = f'(1 + a) = 3 against E_c = 0.06). Slow: steps up to 5 ms, 200 s allowed (the
-  // axis's approach to the stagnation point of the stokes flow takes ~16 s).
-  const double a = 0.02;
-  for (FlowModel flow : {FlowModel::stokes, FlowModel::hadamard, FlowModel::potential}) {
-    Params p = bare_particle(flow, a, 0.001);
-    p.max_dt_s = 5e-3;
-    p.max_time_s = 200;
-    p.particle_density_kg_m3 = p.liquid_density_kg_m3;
-    p.gravity_m_s2 = 0;
-    EfficiencyResult e = efficiency(p);
-    const double expected = f_of(flow, 1 + a);
-    INFO("flow " << static_cast<int>(flow) << ": E_c " << e.collision_efficiency << ", f(1 + a) "
-                 << expected << ", x_g " << e.grazing_offset_m * 1e6 << " um, "
-                 << e.trajectories << " trajectories");
-    CHECK(e.settling_speed_m_s == 0);
-    CHECK(e.collision_efficiency == Approx(expected).epsilon(0.02));
-    CHECK(e.attachment_efficiency == 1);  // colliding within h_crit ruptures the film
-  }
+TEST_CASE("efficiency: a neutrally buoyant particle follows its streamline, E_c = f(1 + R_p/R_b) "
+          "within 1 % in the stokes, hadamard and potential flows at U = 1, 10, 100, 300 mm/s",
+          "[flow][efficiency][flow_inertia]") {
+  // rho_p = rho_l, no gravity: with the liquid's acceleration m_f Du/Dt and the added mass
+  // C_A m_f (Du/Dt - dv/dt), v = u(x) solves the particle's equation exactly (docs/flow.md),
+  // so E_c is the interception closed form at any Stokes number tau U / R_b, tau =
+  // 2 rho R^2 / 9 mu: a = 0.04 (R_p = 20 um, R_b = 0.5 mm) gives St = 1.8e-4, 1.8e-3, 0.018
+  // and 0.053. Steps up to 5 us m/s / U, 0.2 m / U of time allowed (the axis's approach to the
+  // stokes flow's stagnation point is slow). Collision at a 10 nm gap (at 1 nm the approach at
+  // ~3aU = 36 mm/s would need steps below numerics.min_dt_s): the centre's streamline reaches
+  // r = 1 + a + h_c / R_b.
+  const double a = 0.04, h_c = 10e-9;
+  for (double U : {0.001, 0.01, 0.1, 0.3})
+    for (FlowModel flow : {FlowModel::stokes, FlowModel::hadamard, FlowModel::potential}) {
+      Params p = bare_particle(flow, a, U);
+      p.critical_thickness_m = h_c;
+      p.max_dt_s = 5e-6 / U;
+      p.max_time_s = 0.2 / U;
+      p.particle_density_kg_m3 = p.liquid_density_kg_m3;
+      p.gravity_m_s2 = 0;
+      EfficiencyResult e = efficiency(p);
+      const double expected = f_of(flow, 1 + a + h_c / p.bubble_radius_m);
+      const double R = a * p.bubble_radius_m;
+      const double St = 2 * p.particle_density_kg_m3 * R * R * U / (9 * p.viscosity_Pa_s * p.bubble_radius_m);
+      INFO("flow " << static_cast<int>(flow) << ", U " << U << " m/s, St " << St << ": E_c "
+                   << e.collision_efficiency << ", f(1 + a) " << expected << ", error "
+                   << (e.collision_efficiency / expected - 1) * 100 << " %, x_g "
+                   << e.grazing_offset_m * 1e6 << " um, " << e.trajectories << " trajectories");
+      CHECK(e.settling_speed_m_s == 0);
+      CHECK(e.collision_efficiency == Approx(expected).epsilon(0.01));
+      CHECK(e.attachment_efficiency == 1);  // colliding within h_crit ruptures the film
+    }
+}
+
+TEST_CASE("efficiency: without the liquid's inertia a neutrally buoyant particle drifts off its "
+          "streamline in potential flow at U = 300 mm/s", "[flow][efficiency][flow_inertia]") {
+  // The forces switched off: the particle lags the decelerating liquid ahead of the bubble and
+  // is carried round it (the drift the Maxey-Riley forces remove): E_c falls well below f(1 + a).
+  const double a = 0.04, U = 0.3;
+  Params p = bare_particle(FlowModel::potential, a, U);
+  p.critical_thickness_m = 10e-9;
+  p.max_dt_s = 5e-6 / U;
+  p.max_time_s = 0.2 / U;
+  p.particle_density_kg_m3 = p.liquid_density_kg_m3;
+  p.gravity_m_s2 = 0;
+  p.set_force(Force::fluid_acceleration, false);
+  p.set_force(Force::added_mass, false);
+  const EfficiencyResult e = efficiency(p);
+  INFO("E_c " << e.collision_efficiency << ", f(1 + a) " << f_of(FlowModel::potential, 1 + a));
+  CHECK(e.collision_efficiency < 0.95 * f_of(FlowModel::potential, 1 + a));
 }
 
 TEST_CASE("efficiency: interception in the computed Navier-Stokes flow (Re = 10), E_c = "
