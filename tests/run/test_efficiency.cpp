@@ -185,7 +185,7 @@ TEST_CASE("efficiency: E_c does not depend on the release height once released 8
           "settling velocity", "[flow][efficiency]") {
   // R_p = 25 um, rho_p = 3300: Stokes number 0.09 at U = 0.1 m/s, w_s = 3.1 mm/s. Inertia makes
   // Psi_p drift along the approach by O(St R_b / z0): released at 3, 4, 8, 16, 32 R_b, E_c is
-  // 0.03846, 0.03880, 0.03912, 0.03915, 0.03920 (docs/flow.md, "Release").
+  // 0.03801, 0.03827, 0.03848, 0.03853, 0.03856 (docs/flow.md, "Release").
   Params p = bare_particle(FlowModel::stokes, 0.05, 0.1);
   p.release_height_bubble_radii = 8;
   const EfficiencyResult near = efficiency(p);
