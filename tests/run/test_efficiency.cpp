@@ -134,15 +134,16 @@ TEST_CASE("efficiency: interception in the computed flow at Re = 50 within 5 % o
           "Paddock's (3/2) a^2 [1 + (3/16) Re / (1 + 0.249 Re^0.56)]",
           "[flow][efficiency][navier_stokes]") {
   // The boundary layer of an intermediate-Re no-slip sphere, which the creeping flow lacks:
-  // E_c is 3.8 times Gaudin's 1.5 a^2 here. A light particle (rho_p = 100 kg/m^3, no
-  // gravity: Stokes number 2e-4) follows the flow; U = 50 mm/s past R_b = 0.5 mm.
-  // docs/flow.md "Validation" has Re 20-400: within 2-7 % of Weber-Paddock.
+  // E_c is 3.8 times Gaudin's 1.5 a^2 here. A neutrally buoyant particle (no gravity) follows
+  // the flow at any Stokes number with the liquid's inertia (here 2e-3; a light one would not:
+  // m_f Du/Dt and the added mass accelerate it more than the liquid); U = 50 mm/s past
+  // R_b = 0.5 mm. docs/flow.md "Validation" has Re 20-400.
   const double a = 0.02, U = 0.05;
   const std::string cache = (std::filesystem::temp_directory_path() /
                              ("bubbledem_wp_cache_" + std::to_string(::getpid()))).string();
   ::setenv("BUBBLEDEM_FLOW_CACHE", cache.c_str(), 1);
   Params p = bare_particle(FlowModel::computed, a, U);
-  p.particle_density_kg_m3 = 100;
+  p.particle_density_kg_m3 = p.liquid_density_kg_m3;
   p.gravity_m_s2 = 0;
   const EfficiencyResult e = efficiency(p);
   ::unsetenv("BUBBLEDEM_FLOW_CACHE");
