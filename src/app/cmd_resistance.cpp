@@ -36,7 +36,9 @@ struct ResistanceCli {
   bool plane = false;
   bool json = false;
   bool stokeslets = false;  // the sphere by the solver too
+  bool no_extrapolation = false;
   int points = StokesletSettings{}.points;
+  double epsilon_factor = StokesletSettings{}.epsilon_factor;
 };
 
 struct Case {
@@ -125,6 +127,8 @@ Eigen::Vector3d centre_at_gap(const Problem& pr, double gap_m) {
 Case solve_case(const ResistanceCli& cli, const Problem& pr, std::optional<double> gap_um) {
   StokesletSettings st;
   st.points = cli.points;
+  st.extrapolate = !cli.no_extrapolation;
+  st.epsilon_factor = cli.epsilon_factor;
   st.max_points = std::max(st.max_points, cli.points);
   const Eigen::Vector3d centre = gap_um ? centre_at_gap(pr, *gap_um * 1e-6) : Eigen::Vector3d::Zero();
   const std::optional<PlaneWall> wall = gap_um ? std::optional<PlaneWall>(PlaneWall{0}) : std::nullopt;
@@ -142,7 +146,7 @@ Case solve_case(const ResistanceCli& cli, const Problem& pr, std::optional<doubl
   c.r = functions_of(r.matrix, pr.radius(), pr.p.viscosity_Pa_s);
   c.r.method = "regularized Stokeslets (Cortez 2001; Cortez, Fauci & Medovikov 2005)" +
                std::string(wall ? ", no-slip plane by Ainley et al. (2008)" : ", free space") +
-               ", Richardson-extrapolated from spacings s and 2 s";
+               (cli.no_extrapolation ? ", at spacing s" : ", Richardson-extrapolated from spacings s and 2 s");
   c.points = r.fine.points;
   c.coarse_points = r.coarse ? r.coarse->points : 0;
   c.seconds = r.fine.seconds + (r.coarse ? r.coarse->seconds : 0);
@@ -193,7 +197,8 @@ nlohmann::json solver_json(const ResistanceCli& cli, const Case& free) {
   return {{"method", "regularized Stokeslets, blob 15 eps^4 / (8 pi (r^2 + eps^2)^(7/2)); the no-slip "
                      "plane by its regularized image system; R = 2 R(s) - R(2 s)"},
           {"points_setting", cli.points},
-          {"epsilon_factor", st.epsilon_factor},
+          {"extrapolated", !cli.no_extrapolation},
+          {"epsilon_factor", cli.epsilon_factor},
           {"grading", st.grading},
           {"free_space_points", free.points},
           {"free_space_seconds", free.seconds}};
@@ -304,6 +309,11 @@ void register_resistance_command(CLI::App& app) {
       ->check(CLI::Range(12, 4000));
   cmd->add_flag("--stokeslets", cli->stokeslets, "the sphere by the Stokeslet solver too (with --plane), "
                                                  "to compare with the exact series");
+  cmd->add_option("--epsilon-factor", cli->epsilon_factor, "the Stokeslet solver's regularisation: eps = "
+                                                           "this times sqrt(a point's area) (default 0.6)")
+      ->check(CLI::Range(0.05, 2.0));
+  cmd->add_flag("--no-extrapolation", cli->no_extrapolation, "the Stokeslet solver's answer at the "
+                                                             "settings' spacing alone, not 2 R(s) - R(2 s)");
   cmd->add_flag("--json", cli->json, "print the report (resistance.json) instead of the table");
   cmd->add_option("--out", cli->out, "output directory")->required();
   cmd->callback([cli] { run(*cli); });

@@ -39,8 +39,9 @@ struct SpacingRule {
 };
 
 // The surface refined by longest-edge bisection until every triangle's longest edge is at most
-// 1.5 times the rule's spacing at its centroid (the surface must lie above the wall); a point at each triangle's centroid with its
-// area as weight (the midpoint rule).
+// 1.5 times the rule's spacing at its centroid (the surface must lie above the wall); a point
+// at each triangle's centroid with its area as weight (the midpoint rule). InputError beyond
+// the rule's max_points.
 // The analytic sphere (centre, radius) starts from an icosahedron; new vertices are put on the
 // sphere, the point is the centroid's projection and the weight its spherical triangle's exact
 // area (the weights sum to 4 pi a^2).
@@ -49,12 +50,12 @@ SurfaceQuadrature sphere_quadrature(const Eigen::Vector3d& centre, double radius
 SurfaceQuadrature hull_quadrature(const std::vector<Eigen::Vector3d>& vertices,
                                   const std::vector<std::array<int, 3>>& triangles, const SpacingRule& rule);
 
-// The background spacing that gives about `points` quadrature points on the whole surface of
-// that area in free space: sqrt(area / points).
+// The background spacing of `points` on a surface of that area: sqrt(area / points) (the
+// bisection then gives one to four times as many points, in steps of two: N is reported).
 double background_spacing(double area_m2, int points);
 
 struct StokesletSettings {
-  int points = 500;           // quadrature points on the free-space surface (the wall adds more)
+  int points = 500;           // sets the background spacing sqrt(area / points); the wall adds more
   double epsilon_factor = 0.6;  // eps_k = this times sqrt(w_k), the point's own spacing
   double grading = 0.35;      // near the wall, spacing <= grading times the height above it
   int max_points = 4000;      // refused beyond (the dense system's memory is 72 N^2 bytes)
@@ -86,7 +87,8 @@ StokesletSolve stokeslet_resistance(const SurfaceQuadrature& q, const Eigen::Vec
 struct ParticleResistance {
   Matrix6d matrix;       // extrapolated (or the fine solve's, without extrapolation)
   StokesletSolve fine;   // at the settings' spacing
-  std::optional<StokesletSolve> coarse;  // at twice it (extrapolation)
+  std::optional<StokesletSolve> coarse;  // at twice it (extrapolation; none where the coarser
+                                         // surface is the same, the icosahedron or the hull itself)
 };
 
 // The particle (its centre of mass at centre, body -> world orientation) in free space or beside

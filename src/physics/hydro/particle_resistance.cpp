@@ -67,6 +67,10 @@ ParticleResistance particle_resistance(const Shape& shape, const Eigen::Quaterni
   r.matrix = r.fine.matrix;
   if (!s.extrapolate) return r;
   r.coarse = solve_at(shape, orientation, centre, mu, s, wall, 2);
+  if (r.coarse->points == r.fine.points) {  // the surface's own triangles: nothing coarser
+    r.coarse.reset();
+    return r;
+  }
   r.matrix = 2 * r.fine.matrix - r.coarse->matrix;  // the first-order error cancelled
   return r;
 }
