@@ -60,6 +60,29 @@ TEST_CASE("the regularized image system has no velocity on the wall and is symme
   CHECK((hydro::regularized_blakelet(x, y, eps) - hydro::regularized_stokeslet(x, y, eps)).norm() < 1e-5);
 }
 
+TEST_CASE("the surface quadrature covers the surface: weights sum to its area, points on it, finer under the gap",
+          "[hydro][stokeslet]") {
+  SpacingRule rule;
+  rule.background_m = 0.2 * a;
+  const SurfaceQuadrature sphere = sphere_quadrature(Eigen::Vector3d::Zero(), a, rule);
+  CHECK(sphere.area() == Approx(4 * kPi * a * a).epsilon(1e-12));
+  for (const auto& x : sphere.points) CHECK(x.norm() == Approx(a).epsilon(1e-12));
+  const Shape cube = resolve_shape("cube", d);
+  const SurfaceQuadrature hull = hull_quadrature(cube.vertices_m, cube.triangles, rule);
+  CHECK(hull.area() == Approx(cube.area_m2).epsilon(1e-12));
+  const double half = 0.5 * std::cbrt(cube.volume_m3);
+  for (const auto& x : hull.points) CHECK(x.cwiseAbs().maxCoeff() == Approx(half).epsilon(1e-9));
+  // Beside a wall at gap 0.1 a the points under the gap are at most ~0.35 h x 1.5 apart.
+  rule.wall_z = -1.1 * a;
+  rule.grading = 0.35;
+  const SurfaceQuadrature graded = sphere_quadrature(Eigen::Vector3d::Zero(), a, rule);
+  CHECK(graded.points.size() > 2 * sphere.points.size());
+  CHECK(graded.area() == Approx(4 * kPi * a * a).epsilon(1e-12));
+  double nearest = INFINITY;  // the smallest weight sits under the gap
+  for (double w : graded.weights) nearest = std::min(nearest, w);
+  CHECK(std::sqrt(nearest) < 0.35 * 1.5 * 0.1 * a);
+}
+
 TEST_CASE("the Stokeslet sphere in free space has Stokes' 6 pi mu a and 8 pi mu a^3 within 1 %", "[hydro][stokeslet]") {
   const Shape sphere = make_sphere(d);
   for (double factor : {0.4, 0.5, 0.6}) {  // the regularisation's sensitivity
