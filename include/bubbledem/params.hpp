@@ -244,6 +244,8 @@ struct Derived {
   // forces.added_mass off (docs/flow.md).
   double fluid_mass_kg = 0;
   double added_mass_kg = 0;
+  // The translational inertia: the particle's mass plus the added mass (0 when it is off).
+  double inertial_mass_kg() const { return mass_kg + added_mass_kg; }
   double h_L = 0;          // lubrication range
   double h_crit = 0;       // film rupture thickness
   double kappa_1_m = 0;    // inverse Debye length

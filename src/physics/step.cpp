@@ -33,12 +33,9 @@ void set_velocity(State& s, const Vec6& u) {
   s.omega_rad_s = to_bt(u.tail<3>());
 }
 
-// The translational inertia: the particle's mass plus the added mass (0 without it).
-double inertial_mass_kg(const Model& m) { return m.derived.mass_kg + m.derived.added_mass_kg; }
-
 Mat6 mass_matrix(const Model& m, const Eigen::Matrix3d& R) {
   Mat6 M = Mat6::Zero();
-  M.topLeftCorner<3, 3>() = inertial_mass_kg(m) * Eigen::Matrix3d::Identity();
+  M.topLeftCorner<3, 3>() = m.derived.inertial_mass_kg() * Eigen::Matrix3d::Identity();
   M.bottomRightCorner<3, 3>() = R * m.inertia_local_kg_m2.asDiagonal() * R.transpose();
   return M;
 }
@@ -109,7 +106,7 @@ ForceAssembly stage_forces(const Model& m, State& s, const ParticleState& p,
   }
   Eigen::Vector3d Iw = M.bottomRightCorner<3, 3>() * p.omega;
   a.F.tail<3>() -= p.omega.cross(Iw);
-  a.frame_force = spherical_frame_force(p.x, p.v, inertial_mass_kg(m));
+  a.frame_force = spherical_frame_force(p.x, p.v, m.derived.inertial_mass_kg());
   a.F.head<3>() += a.frame_force;
   return a;
 }
@@ -140,7 +137,7 @@ Vec6 stage_velocity(const Model& m, State& s, StepWork& w, double dt) {
   s.normal_N = normal_components(a, u_new, s.gap.n, m.derived, m.params);
   if (m.params.on(Force::added_mass)) {  // dv/dt in the world frame: the frame force undone
     const Eigen::Vector3d dv_dt =
-        (u_new.head<3>() - w.u.head<3>()) / dt - a.frame_force / inertial_mass_kg(m);
+        (u_new.head<3>() - w.u.head<3>()) / dt - a.frame_force / m.derived.inertial_mass_kg();
     s.normal_N[static_cast<int>(Force::added_mass)] =
         added_mass_normal_N(m.derived, a, dv_dt, s.gap.n);
   }

@@ -26,7 +26,7 @@ bool out_of_range_for_good(const Model& m, const ParticleState& s) {
   // the velocity relaxation time m / 6 pi mu R, with the added mass when it is on
   const Derived& d = m.derived;
   const double tau_s =
-      v_s / (p.gravity_m_s2 * sinking) * ((d.mass_kg + d.added_mass_kg) / d.mass_kg);
+      v_s / (p.gravity_m_s2 * sinking) * (d.inertial_mass_kg() / d.mass_kg);
   const double axis_m = segment_distance(s.x.head<2>(), s.v.head<2>() * tau_s);
   const double reach_m =
       p.bubble_radius_m + m.circumscribed_radius_m() + p.edge_radius_m + m.derived.h_L;

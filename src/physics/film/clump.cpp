@@ -52,13 +52,12 @@ struct PebbleConstants {
 class ClumpFilm final : public FilmLaw {
  public:
   ClumpFilm(std::vector<Pebble> pebbles, double viscosity_Pa_s, double bubble_radius_m)
-      : pebbles_(std::move(pebbles)), pebble_drag_body_(pebble_drag(pebbles_, viscosity_Pa_s)),
-        bubble_radius_m_(bubble_radius_m) {
+      : pebbles_(std::move(pebbles)), pebble_drag_body_(pebble_drag(pebbles_, viscosity_Pa_s)) {
     std::stable_sort(pebbles_.begin(), pebbles_.end(), [](const Pebble& a, const Pebble& b) {
       return a.centre.norm() + a.radius > b.centre.norm() + b.radius;
     });
     for (const Pebble& b : pebbles_)
-      constants_.push_back({b.centre.norm(), R_star_of(b.radius, bubble_radius_m)});
+      constants_.push_back({b.centre.norm(), b.radius * bubble_radius_m / (b.radius + bubble_radius_m)});
   }
   const char* name() const override { return "clump"; }
 
@@ -102,12 +101,6 @@ class ClumpFilm final : public FilmLaw {
   std::vector<PebbleConstants> constants_;  // per pebble, in pebbles_' order
 
   Mat6 pebble_drag_body_;  // clump.drag = "pebble": the drag matrix in the body frame
-  double bubble_radius_m_;  // the R_b of constants_' R*_i
-
-  static double R_star_of(double r, double R_b) { return r * R_b / (r + R_b); }
-  double R_star(int i, double R_b) const {
-    return R_b == bubble_radius_m_ ? constants_[i].R_star : R_star_of(pebbles_[i].radius, R_b);
-  }
 
   static Eigen::Matrix3d skew(const Eigen::Vector3d& v) {
     Eigen::Matrix3d k;
@@ -224,7 +217,6 @@ class ClumpFilm final : public FilmLaw {
     measure(c.m, c.s.x, c.rotation, *w);
     a.rows.reserve(a.rows.size() + w->contacts.size());
     const Eigen::Vector3d& n_ref = w->contacts.front().normal;
-    const double R_b = c.m.params.bubble_radius_m;
     const bool per_pebble = c.m.params.clump_capillary == ClumpCapillary::pebble;
     for (const PebbleContact& k : w->contacts) {
       const FilmState& f = w->films[k.index];
@@ -232,7 +224,7 @@ class ClumpFilm final : public FilmLaw {
       const Eigen::Vector3d point = k.centre - r * k.normal;
       const FilmContext pebble{c.m, c.s, c.rotation, c.gap, f};
       if (!f.attached) {
-        const double R_star = this->R_star(k.index, R_b);
+        const double R_star = constants_[k.index].R_star;
         add_sphere_film_row(pebble, {point, k.normal, k.h_m, R_star}, a, R_star, along, true);
       } else if (f.alpha_rad > 0 || per_pebble) {
         add_attached_row(pebble, point, k.normal, k.h_m, per_pebble ? r : c.m.derived.R, f, a,
